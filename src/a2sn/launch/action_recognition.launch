@@ -42,5 +42,9 @@
     <!-- Only objects inside the table volume count (world frame, kitchen_sim's worktop):
          [min_x, max_x, min_y, max_y, min_z, max_z]; shelves and the floor are outside. -->
     <rosparam param="region">[-1.0, 1.0, -0.4, 0.4, 0.85, 1.6]</rosparam>
+    <!-- Objects become present only resting on the table top (world z, metres): the arm and
+         hand over the table are not taken for objects. Unset support_z: no such check. -->
+    <param name="support_z" value="0.90"/>
+    <param name="support_m" value="0.03"/>
   </node>
 </launch>

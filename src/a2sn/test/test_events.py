@@ -94,3 +94,32 @@ def test_objects_inside_the_table_region_are_present():
 def test_malformed_region_is_a_configuration_error(region):
     with pytest.raises(A2SNError, match="region"):
         extractor(region=region)
+
+
+def play_boxes(ex, frames, dt=0.2):
+    """frames: lists of (label, (x, y, z), bottom_z); the active events after each frame."""
+    return [ex.update(i * dt, [Observation(l, p, 1.0, b) for l, p, b in frame]) for i, frame in enumerate(frames)]
+
+
+TABLE_Z = 0.75
+RESTING = [("mug", (0.5, 0.5, 0.8), 0.755)]
+ARM_OVER_TABLE = [("mug", (0.5, 0.5, 1.0), 0.9)]  # a cluster floating 15 cm above the table top
+
+
+def test_with_a_table_top_only_resting_objects_become_present():
+    assert play_boxes(extractor(support_z=TABLE_Z), [ARM_OVER_TABLE] * 4) == [[]] * 4
+    assert play_boxes(extractor(support_z=TABLE_Z), [RESTING] * 2) == [[], [MUG]]
+
+
+def test_a_present_object_lifted_off_the_table_is_tracked_as_moving():
+    out = play_boxes(extractor(support_z=TABLE_Z), [RESTING] * 2 + [ARM_OVER_TABLE] * 3)
+    assert out[1] == [MUG] and out[-1] == [MUG, MUG + 1]
+
+
+def test_without_a_table_top_floating_objects_are_present():
+    assert play_boxes(extractor(), [ARM_OVER_TABLE] * 2) == [[], [MUG]]
+
+
+def test_non_positive_support_tolerance_is_a_configuration_error():
+    with pytest.raises(A2SNError, match="positive"):
+        extractor(support_z=TABLE_Z, support_m=0)

@@ -26,6 +26,7 @@ class Observation:
     label: str
     position: tuple  # (x, y, z) in a frame whose z axis points up, metres
     confidence: float = 1.0
+    bottom_z: float = None  # height of the object's lowest point; None: unknown (taken as resting)
 
 
 @dataclass
@@ -44,7 +45,8 @@ class EventExtractor:
     """Turns per-frame object observations into the set of active event ids."""
 
     def __init__(self, objects, labels=None, confirm_frames=2, lost_s=2.0, move_m=0.05, lift_m=0.03,
-                 still_m=0.02, still_s=1.0, min_confidence=0.0, region=None):
+                 still_m=0.02, still_s=1.0, min_confidence=0.0, region=None,
+                 support_z=None, support_m=0.03):
         if not isinstance(objects, KitchenObjects):
             objects = KitchenObjects(objects)
         self.objects = objects
@@ -54,13 +56,16 @@ class EventExtractor:
                 raise A2SNError("label %r maps to unknown object %r (known: %s)"
                                 % (label, name, ", ".join(objects.names)))
             self.labels[label] = name
-        if confirm_frames < 1 or lost_s <= 0 or move_m <= 0 or lift_m <= 0 or still_m <= 0 or still_s <= 0:
+        if (confirm_frames < 1 or lost_s <= 0 or move_m <= 0 or lift_m <= 0 or still_m <= 0 or still_s <= 0
+                or support_m <= 0):
             raise A2SNError("event thresholds must be positive (confirm_frames >= 1)")
         self.confirm_frames, self.lost_s = int(confirm_frames), float(lost_s)
         self.move_m, self.lift_m = float(move_m), float(lift_m)
         self.still_m, self.still_s = float(still_m), float(still_s)
         self.min_confidence = float(min_confidence)
         self.region = _region(region)
+        self.support_z = None if support_z is None else float(support_z)
+        self.support_m = float(support_m)
         self.reset()
 
     def reset(self):
@@ -76,7 +81,7 @@ class EventExtractor:
                     best[name] = obs
         for name, track in self._tracks.items():
             obs = best.get(name)
-            if obs is None:
+            if obs is None or not (track.present or self._resting(obs)):
                 self._unseen(track, stamp)
             else:
                 self._seen(track, stamp, tuple(float(c) for c in obs.position))
@@ -89,6 +94,9 @@ class EventExtractor:
             if (track.present or track.moving) and stamp - track.last_seen > self.lost_s:
                 self._lose(track)
         return self.active
+
+    def _resting(self, obs):
+        return self.support_z is None or obs.bottom_z is None or obs.bottom_z <= self.support_z + self.support_m
 
     def _inside(self, position):
         return self.region is None or all(low <= float(c) <= high for c, (low, high) in zip(position, self.region))

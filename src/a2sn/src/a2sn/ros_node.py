@@ -22,12 +22,21 @@ from .events import EventExtractor, Observation
 from .recogniser import Recogniser, load_graphs
 from .simulation import PeriodicWorker
 
-EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region")
+EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region",
+                "support_z", "support_m")
 
 
 def _param(name, default=None):
     value = rospy.get_param("~" + name, default)
     return None if value == "" else value
+
+
+def _box_bottom(obj):
+    """Height of the lowest corner of an object's oriented box (z up)."""
+    q, d = obj.pose.orientation, obj.dimensions
+    # third row of the box's rotation matrix: how much each box axis points up
+    up = (2 * (q.x * q.z - q.w * q.y), 2 * (q.y * q.z + q.w * q.x), 1 - 2 * (q.x * q.x + q.y * q.y))
+    return obj.pose.position.z - 0.5 * (abs(up[0]) * d.x + abs(up[1]) * d.y + abs(up[2]) * d.z)
 
 
 class ActionRecognitionNode:
@@ -69,7 +78,7 @@ class ActionRecognitionNode:
         """Subscriber thread: one frame of objects -> events (kept for the next tick)."""
         self.frame_id = msg.header.frame_id
         observations = [Observation(o.label, (o.pose.position.x, o.pose.position.y, o.pose.position.z),
-                                    o.label_confidence) for o in msg.objects]
+                                    o.label_confidence, _box_bottom(o)) for o in msg.objects]
         self.recogniser.observe(msg.header.stamp.to_sec(), observations)
 
     def on_tick(self):
