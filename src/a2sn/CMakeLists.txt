@@ -11,7 +11,7 @@ catkin_package()
 catkin_install_python(PROGRAMS scripts/${PROJECT_NAME} scripts/action_recognition
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(DIRECTORY config data launch
+install(DIRECTORY config data graphs launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

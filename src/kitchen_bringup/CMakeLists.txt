@@ -5,7 +5,14 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/action_text scripts/demo_monitor
+catkin_install_python(PROGRAMS scripts/action_text scripts/bench_monitor scripts/demo_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/env_loader DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # The whole system on the committed coffee-task bag: names of the table's objects and coffee
+  # recognised before the task ends.
+  add_rostest(test/whole_system_bag.test)
+endif()

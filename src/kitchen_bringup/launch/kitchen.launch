@@ -13,7 +13,7 @@
   <arg name="gui" default="false" doc="rviz and the live activation plotter"/>
   <arg name="plot_dir" default="" doc="action recognition writes activation PNGs here; empty: none"/>
   <arg name="recognition_method" default="improved" doc="object recogniser: improved | thesis"/>
-  <arg name="train_params" default="true" doc="learn alpha, beta and edge weights of A2SN at start (false: the thesis's alpha 5, beta 10)"/>
+  <arg name="a2sn_graphs" default="trained" doc="A2SN graphs shipped in a2sn/graphs: trained (learned alpha, beta, edge weights) | thesis (alpha 5, beta 10)"/>
   <arg name="demo_json" default="" doc="non-empty: run the demo monitor, which ends the launch with a summary"/>
   <!-- ROS multi-machine: every pipeline can run on another host (same workspace path there). -->
   <arg name="cam1_machine" default="localhost"/>

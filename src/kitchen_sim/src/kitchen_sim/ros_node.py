@@ -3,7 +3,9 @@
 Parameters (private): ~seed, ~task, ~rate (Hz), ~cameras (count, 0 = all), ~clean, ~kitchen,
 ~camera_config, ~master_sequences (paths, '' = defaults), ~count (actions of a sequence),
 ~realtime (true: wall-clock pace and stamps; false: as fast as possible, publishing /clock,
-run with /use_sim_time), ~loop (restart the task when it ends).
+run with /use_sim_time), ~loop (restart the task when it ends), ~prerender (N > 0: render N
+frames spread over the task once, then publish them over and over at ~rate with fresh
+stamps: a camera source at a rate the renderer cannot reach live, for benchmarks).
 Per camera N: camN/sd/{points, image_depth, image_color_rect, camera_info}; images and clouds
 are only built while someone subscribes. Ground truth: ~ground_truth/{objects, events, action};
 /tf_static: world -> camN_link (the deliberately wrong calibration), camN_link ->
@@ -26,8 +28,8 @@ CAMERA_TOPICS = (('points', PointCloud2, ros_msgs.point_cloud), ('image_depth', 
 class SimNode:
     """Publishes the frames of a Simulator at a fixed rate of scene time."""
 
-    def __init__(self, sim, rate, realtime, loop):
-        self.sim, self.rate, self.realtime, self.loop = sim, rate, realtime, loop
+    def __init__(self, sim, rate, realtime, loop, prerender=0):
+        self.sim, self.rate, self.realtime, self.loop, self.prerender = sim, rate, realtime, loop, prerender
         self.camera_pubs = []
         for camera in sim.cameras:
             topics = ros_msgs.camera_topics(camera)
@@ -41,6 +43,8 @@ class SimNode:
         self.clock = None if realtime else rospy.Publisher('/clock', Clock, queue_size=2)
 
     def spin(self):
+        if self.prerender > 0:
+            return self.spin_prerendered()
         base = rospy.Time.now() if self.realtime else ros_msgs.EPOCH
         self.tf_static.publish(ros_msgs.static_transforms(self.sim.cameras, base))
         period = 1.0 / self.rate
@@ -63,17 +67,39 @@ class SimNode:
                 if delay.to_sec() > 0:
                     rospy.sleep(delay)
 
-    def publish(self, frame, t, base):
+    def spin_prerendered(self):
+        """Publishes prerendered frames in a cycle, in wall-clock time, restamped to now."""
+        times = [i * self.sim.duration / self.prerender for i in range(self.prerender)]
+        frames = [self.messages(self.sim.frame(t), t, ros_msgs.EPOCH, lazy=False) for t in times]
+        rospy.loginfo('sim_node: %d frames prerendered, publishing them at %g Hz', len(frames), self.rate)
+        self.tf_static.publish(ros_msgs.static_transforms(self.sim.cameras, rospy.Time.now()))
+        rate, k = rospy.Rate(self.rate), 0
+        while not rospy.is_shutdown():
+            now = rospy.Time.now()
+            for pub, msg in frames[k % len(frames)]:
+                for header in ([t.header for t in msg.transforms] if isinstance(msg, TFMessage) else [msg.header]):
+                    header.stamp = now
+                if pub.get_num_connections():
+                    pub.publish(msg)
+            k += 1
+            rate.sleep()
+
+    def messages(self, frame, t, base, lazy=True):
+        """(publisher, message) pairs of one frame; lazy: clouds and images only for topics with subscribers."""
+        out = []
         for camera, pubs, info in self.camera_pubs:
             view = frame.views[camera.name]
-            info.publish(ros_msgs.camera_info(camera, t, base))
-            for pub, build in pubs.values():
-                if pub.get_num_connections():
-                    pub.publish(build(camera, view, t, base))
-        self.objects.publish(ros_msgs.ground_truth_objects(frame, base))
-        self.events.publish(ros_msgs.ground_truth_events(frame, base))
-        self.action.publish(ros_msgs.ground_truth_action(frame, base))
-        self.tf.publish(ros_msgs.hand_transform(frame, base))
+            out.append((info, ros_msgs.camera_info(camera, t, base)))
+            out.extend((pub, build(camera, view, t, base)) for pub, build in pubs.values()
+                       if not lazy or pub.get_num_connections())
+        return out + [(self.objects, ros_msgs.ground_truth_objects(frame, base)),
+                      (self.events, ros_msgs.ground_truth_events(frame, base)),
+                      (self.action, ros_msgs.ground_truth_action(frame, base)),
+                      (self.tf, ros_msgs.hand_transform(frame, base))]
+
+    def publish(self, frame, t, base):
+        for pub, msg in self.messages(frame, t, base):
+            pub.publish(msg)
 
 
 def main():
@@ -90,5 +116,5 @@ def main():
     rate = float(param('rate', 5.0))
     rospy.loginfo('sim_node: %s seed %d, %.1f s, %d camera(s) at %g Hz', sim.task, sim.seed, sim.duration,
                   len(sim.cameras), rate)
-    SimNode(sim, rate, param('realtime', True), param('loop', True)).spin()
+    SimNode(sim, rate, param('realtime', True), param('loop', True), int(param('prerender', 0))).spin()
     return 0
