@@ -5,7 +5,7 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/action_text scripts/bench_monitor scripts/demo_monitor
+catkin_install_python(PROGRAMS scripts/action_text scripts/bench_monitor scripts/demo_monitor scripts/rviz_snapshot
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/env_loader DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -15,4 +15,6 @@ if(CATKIN_ENABLE_TESTING)
   # The whole system on the committed coffee-task bag: names of the table's objects and coffee
   # recognised before the task ends.
   add_rostest(test/whole_system_bag.test)
+  # The same on the simulator with cam2 silent for 10 s mid-task.
+  add_rostest(test/whole_system_dropout.test)
 endif()

@@ -14,6 +14,7 @@
   <arg name="plot_dir" default="" doc="action recognition writes activation PNGs here; empty: none"/>
   <arg name="recognition_method" default="improved" doc="object recogniser: improved | thesis"/>
   <arg name="a2sn_graphs" default="trained" doc="A2SN graphs shipped in a2sn/graphs: trained (learned alpha, beta, edge weights) | thesis (alpha 5, beta 10)"/>
+  <arg name="camera_timeout" default="$(eval 0.5 if source == 'kinect2' else 2.0)" doc="dispatcher: a camera silent this long (s) is left out"/>
   <arg name="demo_json" default="" doc="non-empty: run the demo monitor, which ends the launch with a summary"/>
   <!-- ROS multi-machine: every pipeline can run on another host (same workspace path there). -->
   <arg name="cam1_machine" default="localhost"/>

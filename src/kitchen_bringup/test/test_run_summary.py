@@ -69,3 +69,11 @@ def test_no_decision_gives_empty_action():
     result = summary_with_truth().result()
     assert result['recognised_action'] == ''
     assert result['object_frames'] == 0
+    assert result['max_object_gap_s'] is None
+
+
+def test_longest_pause_between_object_frames():
+    summary = summary_with_truth()
+    for t in (1.0, 1.5, 2.0, 3.2, 3.5):
+        summary.add_found(t, [MUG])
+    assert summary.objects_result()['max_object_gap_s'] == pytest.approx(1.2)

@@ -19,6 +19,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <boost/function.hpp>
 #include <functional>
 #include <memory>
@@ -194,7 +195,7 @@ public:
     pnh.param<std::string>("world_frame", world_frame_, "world");
     pnh.param("queue_size", queue_size_, 10);
     pnh.param("slop", slop_, 0.05);
-    double camera_timeout = pnh.param("camera_timeout", 0.5);
+    camera_timeout_ = pnh.param("camera_timeout", 0.5);
     FusionParams fusion;
     pnh.param("fusion/min_iou", fusion.min_iou, fusion.min_iou);
     pnh.param("fusion/max_centre_distance", fusion.max_centre_distance, fusion.max_centre_distance);
@@ -207,7 +208,7 @@ public:
     pnh.param("occupancy/height", grid.height, 40);
     pnh.param("occupancy/table_height", table_height_, 0.90);
     occupancy_ = std::make_unique<TableOccupancy>(grid, readZones(pnh), pnh.param("occupancy/margin", 0.01));
-    watchdog_ = std::make_unique<CameraWatchdog>(cameras_.size(), camera_timeout, ros::Time::now().toSec());
+    watchdog_ = std::make_unique<CameraWatchdog>(cameras_.size(), camera_timeout_, ros::Time::now().toSec());
 
     objects_pub_ = nh_.advertise<ObjectArray>("kitchen/objects", 10);
     boxes_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("kitchen/object_boxes", 2);
@@ -224,7 +225,7 @@ public:
     }
     live_ = watchdog_->alive(ros::Time::now().toSec());
     rebuildPairing();
-    watchdog_timer_ = nh_.createTimer(ros::Duration(std::min(0.1, camera_timeout / 2.0)), &Dispatcher::checkCameras, this);
+    watchdog_timer_ = nh_.createTimer(ros::Duration(std::min(0.1, camera_timeout_ / 2.0)), &Dispatcher::checkCameras, this);
   }
 
   ~Dispatcher()
@@ -248,13 +249,24 @@ private:
     const std::vector<std::size_t> alive = watchdog_->alive(ros::Time::now().toSec());
     if (alive == live_)
       return;
-    std::ostringstream names;
-    for (std::size_t camera : alive)
-      names << ' ' << cameras_[camera];
-    if (alive.size() < live_.size())
-      ROS_WARN("camera stopped sending objects; fusing the cameras still alive:%s", alive.empty() ? " none" : names.str().c_str());
-    else
-      ROS_INFO("camera returned; fusing:%s", names.str().c_str());
+    std::string stopped, returned, fused;
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera)
+    {
+      const bool was_live = std::count(live_.begin(), live_.end(), camera) > 0;
+      const bool is_live = std::count(alive.begin(), alive.end(), camera) > 0;
+      if (was_live && !is_live)
+        stopped += ' ' + cameras_[camera];
+      if (!was_live && is_live)
+        returned += ' ' + cameras_[camera];
+      if (is_live)
+        fused += ' ' + cameras_[camera];
+    }
+    if (fused.empty())
+      fused = " none";
+    if (!stopped.empty())
+      ROS_WARN("no objects from%s for %.1f s: fusing%s", stopped.c_str(), camera_timeout_, fused.c_str());
+    if (!returned.empty())
+      ROS_INFO("objects from%s again: fusing%s", returned.c_str(), fused.c_str());
     live_ = alive;
     rebuildPairing();
   }
@@ -397,6 +409,7 @@ private:
   std::string world_frame_;
   int queue_size_ = 10;
   double slop_ = 0.05;
+  double camera_timeout_ = 0.5;
   double table_height_ = 0.75;
   ObjectFusion fusion_;
   std::unique_ptr<TableOccupancy> occupancy_;

@@ -81,7 +81,12 @@ class RunSummary:
         return {'objects_true': len(true_labels), 'objects_found': len(found_labels & true_labels),
                 'objects_missed': sorted(true_labels - found_labels), 'mean_frame_recall': mean(recalls),
                 'mean_frame_precision': mean(precisions), 'mean_position_error_m': mean(errors),
-                'object_frames': len(self._found_frames)}
+                'object_frames': len(self._found_frames), 'max_object_gap_s': self.max_object_gap_s()}
+
+    def max_object_gap_s(self):
+        """Longest time between two consecutive fused object frames (by stamp), None below two frames."""
+        stamps = sorted(stamp for stamp, _ in self._found_frames)
+        return max((b - a for a, b in zip(stamps, stamps[1:])), default=None)
 
     def action_result(self):
         first = next(((t, name) for t, name in self._decisions if name), (None, ''))

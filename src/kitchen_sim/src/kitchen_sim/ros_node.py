@@ -5,7 +5,9 @@ Parameters (private): ~seed, ~task, ~rate (Hz), ~cameras (count, 0 = all), ~clea
 ~realtime (true: wall-clock pace and stamps; false: as fast as possible, publishing /clock,
 run with /use_sim_time), ~loop (restart the task when it ends), ~prerender (N > 0: render N
 frames spread over the task once, then publish them over and over at ~rate with fresh
-stamps: a camera source at a rate the renderer cannot reach live, for benchmarks).
+stamps: a camera source at a rate the renderer cannot reach live, for benchmarks),
+~dropout (fault injection: {camera: camN, from_s: T0, to_s: T1} silences that camera's
+topics from T0 to T1 s of scene time, as if it had stopped).
 Per camera N: camN/sd/{points, image_depth, image_color_rect, camera_info}; images and clouds
 are only built while someone subscribes. Ground truth: ~ground_truth/{objects, events, action};
 /tf_static: world -> camN_link (the deliberately wrong calibration), camN_link ->
@@ -19,6 +21,7 @@ from tf2_msgs.msg import TFMessage
 
 from . import ros_msgs
 from .config import DEFAULT_CAMERAS, DEFAULT_KITCHEN, ConfigError
+from .faults import Dropout
 from .simulator import Simulator
 
 CAMERA_TOPICS = (('points', PointCloud2, ros_msgs.point_cloud), ('image_depth', Image, ros_msgs.depth_image),
@@ -28,8 +31,9 @@ CAMERA_TOPICS = (('points', PointCloud2, ros_msgs.point_cloud), ('image_depth', 
 class SimNode:
     """Publishes the frames of a Simulator at a fixed rate of scene time."""
 
-    def __init__(self, sim, rate, realtime, loop, prerender=0):
+    def __init__(self, sim, rate, realtime, loop, prerender=0, dropout=None):
         self.sim, self.rate, self.realtime, self.loop, self.prerender = sim, rate, realtime, loop, prerender
+        self.dropout = dropout
         self.camera_pubs = []
         for camera in sim.cameras:
             topics = ros_msgs.camera_topics(camera)
@@ -88,6 +92,8 @@ class SimNode:
         """(publisher, message) pairs of one frame; lazy: clouds and images only for topics with subscribers."""
         out = []
         for camera, pubs, info in self.camera_pubs:
+            if self.dropout and self.dropout.silences(camera.name, t):
+                continue
             view = frame.views[camera.name]
             out.append((info, ros_msgs.camera_info(camera, t, base)))
             out.extend((pub, build(camera, view, t, base)) for pub, build in pubs.values()
@@ -110,11 +116,13 @@ def main():
                         param('camera_config', '') or DEFAULT_CAMERAS, param('master_sequences', '') or None,
                         clean=param('clean', False), camera_count=param('cameras', 0) or None,
                         sequence_count=param('count', 3))
+        dropout = param('dropout', None)
+        dropout = Dropout(dropout, [c.name for c in sim.cameras]) if dropout else None
     except ConfigError as error:
         rospy.logfatal('sim_node: %s', error)
         return 1
     rate = float(param('rate', 5.0))
     rospy.loginfo('sim_node: %s seed %d, %.1f s, %d camera(s) at %g Hz', sim.task, sim.seed, sim.duration,
                   len(sim.cameras), rate)
-    SimNode(sim, rate, param('realtime', True), param('loop', True), int(param('prerender', 0))).spin()
+    SimNode(sim, rate, param('realtime', True), param('loop', True), int(param('prerender', 0)), dropout).spin()
     return 0
