@@ -6,7 +6,7 @@ queue_size: 10
 camera_timeout: 0.5              # a camera silent this long is left out until it sends again, s
 fusion:
   min_iou: 0.2                   # same object when world boxes overlap this much...
-  max_centre_distance: 0.05      # ...or their centres are this close, m
+  max_centre_distance: 0.08      # ...or their centres are this close, m (each camera sees a hollow mug 3-4 cm off)
 occupancy:                       # grid over the worktop (kitchen_sim/config/kitchen.yaml), world frame
   origin_x: -1.0
   origin_y: -0.4

@@ -350,7 +350,7 @@ private:
       name.pose.orientation.w = 1.0;
       name.pose.position.z += 0.5 * object.dimensions.z + 0.04;
       name.scale.x = name.scale.y = 0.0;
-      name.scale.z = 0.04;
+      name.scale.z = 0.05;
       name.color.r = name.color.g = name.color.b = name.color.a = 1.0f;
       std::ostringstream text;
       text.precision(2);
