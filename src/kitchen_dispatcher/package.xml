@@ -13,6 +13,7 @@
   <depend>message_filters</depend>
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>

@@ -1,11 +1,14 @@
 // kitchen_dispatcher node: pairs the object arrays of 1-4 camera pipelines with
 // message_filters ApproximateTime, fuses them in the world frame and publishes
-// /kitchen/objects, box and name markers and the table occupancy. A camera that
+// /kitchen/objects, box and name markers, the table occupancy and (while subscribed)
+// every live camera's object points as one cloud. A camera that
 // stops for longer than ~camera_timeout is dropped from the synchronizer (and
 // taken back when it returns), because ApproximateTime stalls on a silent input.
-// Threading: one spinner thread runs every callback, so no member needs a lock.
+// Threading: one spinner thread runs every callback (subscriber status callbacks
+// included), so no member needs a lock.
 
 #include "kitchen_dispatcher/camera_watchdog.h"
+#include "kitchen_dispatcher/cloud_merge.h"
 #include "kitchen_dispatcher/object_fusion.h"
 #include "kitchen_dispatcher/table_occupancy.h"
 
@@ -215,6 +218,11 @@ public:
     names_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("kitchen/object_names", 2);
     occupancy_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("kitchen/occupancy", 2, true);
     occupancy_cells_pub_ = nh_.advertise<visualization_msgs::Marker>("kitchen/occupancy_cells", 2);
+    // The cameras' object points are only subscribed to while someone wants the merged cloud.
+    const ros::SubscriberStatusCallback points_wanted = [this](const ros::SingleSubscriberPublisher&) { subscribePoints(); };
+    points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("kitchen/object_points", 2, points_wanted, points_wanted);
+    pnh.param<std::string>("points_topic", points_topic_, "object_segmentation/cloud");
+    latest_points_.resize(cameras_.size());
 
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera)
     {
@@ -318,7 +326,53 @@ private:
       output->objects.push_back(toMessage(object));
     publishMarkers(*output);
     publishOccupancy(output->header, fused);
+    publishPoints(output->header);
     objects_pub_.publish(output);
+  }
+
+  void subscribePoints()
+  {
+    const bool wanted = points_pub_.getNumSubscribers() > 0;
+    if (wanted == !points_subs_.empty())
+      return;
+    points_subs_.clear();
+    for (auto& cloud : latest_points_)
+      cloud.reset();
+    if (!wanted)
+      return;
+    for (std::size_t camera = 0; camera < cameras_.size(); ++camera)
+      points_subs_.push_back(nh_.subscribe<sensor_msgs::PointCloud2>(
+          cameras_[camera] + "/" + points_topic_, 2, [this, camera](const sensor_msgs::PointCloud2::ConstPtr& cloud) {
+            latest_points_[camera] = cloud;
+          }));
+  }
+
+  /// Every live camera's latest object points, in the world frame, as one cloud.
+  void publishPoints(const std_msgs::Header& header)
+  {
+    if (points_subs_.empty())
+      return;
+    std::vector<const sensor_msgs::PointCloud2*> clouds;
+    for (std::size_t camera : live_)
+    {
+      const sensor_msgs::PointCloud2::ConstPtr& cloud = latest_points_[camera];
+      if (cloud && cloud->header.frame_id == world_frame_)
+        clouds.push_back(cloud.get());
+      else if (cloud)
+        ROS_ERROR_THROTTLE(5, "object points of %s are in frame '%s', not '%s': left out of kitchen/object_points", cameras_[camera].c_str(),
+                           cloud->header.frame_id.c_str(), world_frame_.c_str());
+    }
+    if (clouds.empty())
+      return;
+    auto merged = boost::make_shared<sensor_msgs::PointCloud2>();
+    std::string error;
+    if (!concatenateClouds(clouds, *merged, &error))
+    {
+      ROS_ERROR_THROTTLE(5, "kitchen/object_points not published: %s", error.c_str());
+      return;
+    }
+    merged->header = header;
+    points_pub_.publish(merged);
   }
 
   void publishMarkers(const ObjectArray& objects)
@@ -403,6 +457,10 @@ private:
   }
 
   ros::NodeHandle nh_;
+  ros::Publisher points_pub_;
+  std::string points_topic_;
+  std::vector<ros::Subscriber> points_subs_;
+  std::vector<sensor_msgs::PointCloud2::ConstPtr> latest_points_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::vector<std::string> cameras_;
