@@ -69,3 +69,17 @@ def test_load_graphs_reports_a_malformed_decision_file(tmp_path, built):
 def test_load_graphs_needs_exactly_one_source():
     with pytest.raises(A2SNError, match="exactly one"):
         load_graphs()
+
+
+def test_reset_forgets_events_and_activation(built):
+    graphs, params = built
+    rec = Recogniser(graphs, EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}), **params)
+    for i, frame in enumerate(coffee_frames()):
+        rec.observe(i * 0.5, [Observation(l, p) for l, p in frame.items()])
+        if i % 2 == 1:
+            state = rec.tick(i * 0.5)
+    assert state.recognised == "coffee" and state.events
+    rec.reset()
+    state = rec.tick(0.5)
+    assert state.events == [] and state.recognised == "" and max(state.max_values) == 0.0
+    assert len(rec.history()[0]) == 1

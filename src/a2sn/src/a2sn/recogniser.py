@@ -81,6 +81,14 @@ class Recogniser:
             self._events = self.extractor.update(stamp, observations)
             return list(self._events)
 
+    def reset(self):
+        """Forgets every object, event and graph activation (the input started over)."""
+        with self._lock:
+            self.extractor.reset()
+            self._events = []
+            self.runner.reset()
+            self._history.clear()
+
     def tick(self, now=None):
         """Pool thread: one update at the fixed rate; returns what to publish. With ``now``
         (the clock of the observation stamps), objects unseen for too long are dropped."""

@@ -26,6 +26,9 @@ EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "stil
                 "support_z", "support_m")
 
 
+TIME_JUMP_S = 1.0  # object stamps this far behind the last ones mean the input started over
+
+
 def _param(name, default=None):
     value = rospy.get_param("~" + name, default)
     return None if value == "" else value
@@ -58,6 +61,7 @@ class ActionRecognitionNode:
                                      max_batch_age_s=float(_param("max_batch_age_s", 120.0)), **params)
         self.rate_hz = params["rate_hz"]
         self.frame_id = ""
+        self.last_stamp = -float("inf")
         self.events_pub = rospy.Publisher("events", EventArray, queue_size=10)
         self.action_pub = rospy.Publisher("action", ActionState, queue_size=10)
         self.pool_worker = PeriodicWorker(self.rate_hz, self.on_tick, rospy.is_shutdown, rospy.get_time,
@@ -76,10 +80,17 @@ class ActionRecognitionNode:
 
     def on_objects(self, msg):
         """Subscriber thread: one frame of objects -> events (kept for the next tick)."""
+        stamp = msg.header.stamp.to_sec()
+        if stamp < self.last_stamp - TIME_JUMP_S:
+            # A bag that loops or a restarted simulation: what was seen belongs to another run.
+            rospy.logwarn("action_recognition: objects went back %.1f s in time (input restarted?): "
+                          "recognition starts over", self.last_stamp - stamp)
+            self.recogniser.reset()
+        self.last_stamp = stamp
         self.frame_id = msg.header.frame_id
         observations = [Observation(o.label, (o.pose.position.x, o.pose.position.y, o.pose.position.z),
                                     o.label_confidence, _box_bottom(o)) for o in msg.objects]
-        self.recogniser.observe(msg.header.stamp.to_sec(), observations)
+        self.recogniser.observe(stamp, observations)
 
     def on_tick(self):
         """Pool thread: one A2SN update, then publish the events and the action state."""
