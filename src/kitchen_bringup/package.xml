@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>a2sn</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>kitchen_dispatcher</exec_depend>
   <exec_depend>kitchen_msgs</exec_depend>
   <exec_depend>kitchen_perception</exec_depend>
@@ -15,7 +16,11 @@
   <exec_depend>kitchen_rgbd</exec_depend>
   <exec_depend>kitchen_sim</exec_depend>
   <exec_depend>nodelet</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>rosnode</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>tf2_ros</exec_depend>

@@ -5,6 +5,7 @@
   <arg name="source" default="sim" doc="sim | bag | kinect2"/>
   <arg name="bag" default="$(dirname)/../../../test_bags/coffee_3cam.bag" doc="bag to play with source:=bag"/>
   <arg name="bag_rate" default="1.0" doc="rosbag play rate"/>
+  <arg name="bag_loop" default="false" doc="play the bag over and over (soak runs)"/>
   <arg name="task" default="coffee" doc="simulated task: coffee | cereals | cacao | static | sequence"/>
   <arg name="seed" default="3" doc="simulation seed"/>
   <arg name="sim_rate" default="2.0" doc="simulated camera frames per second of scene time"/>
@@ -28,8 +29,9 @@
       <param name="realtime" value="false"/>
       <param name="loop" value="false"/>
     </node>
+    <arg name="loop_option" value="$(eval '--loop' if bag_loop else '')"/>
     <node if="$(eval source == 'bag')" pkg="rosbag" type="play" name="play" output="log"
-          args="--clock --quiet --delay 3 --rate $(arg bag_rate) $(arg bag)"/>
+          args="--clock --quiet --delay 3 --rate $(arg bag_rate) $(arg loop_option) $(arg bag)"/>
 
     <node pkg="kitchen_dispatcher" type="dispatcher" name="dispatcher" output="log" respawn="true">
       <rosparam command="load" file="$(find kitchen_dispatcher)/config/dispatcher.yaml"/>

@@ -7,6 +7,7 @@
   <arg name="source" default="sim" doc="sim | bag | kinect2"/>
   <arg name="bag" default="$(dirname)/../../../test_bags/coffee_3cam.bag" doc="bag to play with source:=bag"/>
   <arg name="bag_rate" default="1.0" doc="rosbag play rate"/>
+  <arg name="bag_loop" default="false" doc="play the bag over and over (soak runs)"/>
   <arg name="task" default="coffee" doc="simulated task: coffee | cereals | cacao | static | sequence"/>
   <arg name="seed" default="3" doc="simulation seed"/>
   <arg name="sim_rate" default="2.0" doc="simulated camera frames per second of scene time"/>

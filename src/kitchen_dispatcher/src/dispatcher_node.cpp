@@ -74,6 +74,7 @@ struct Synchronized : Pairing
   {
     Policy policy(queue_size);  // passed as const so the policy overload, not a filter one, is chosen
     policy.setMaxIntervalDuration(ros::Duration(slop));
+    policy.setReset(true);  // a bag that loops sends the clock back: start pairing afresh, do not stall
     sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(static_cast<const Policy&>(policy), inputs...);
     sync_->registerCallback(forward, static_cast<Pairing*>(this));
   }
@@ -223,12 +224,16 @@ public:
     points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("kitchen/object_points", 2, points_wanted, points_wanted);
     pnh.param<std::string>("points_topic", points_topic_, "object_segmentation/cloud");
     latest_points_.resize(cameras_.size());
+    heard_.assign(cameras_.size(), false);
 
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera)
     {
       auto subscriber = std::make_unique<ObjectSubscriber>(nh_, cameras_[camera] + "/objects", queue_size_);
       subscriber->registerCallback(boost::function<void(const ObjectArray::ConstPtr&)>(
-          [this, camera](const ObjectArray::ConstPtr&) { watchdog_->seen(camera, ros::Time::now().toSec()); }));
+          [this, camera](const ObjectArray::ConstPtr&) {
+            watchdog_->seen(camera, ros::Time::now().toSec());
+            heard_[camera] = true;
+          }));
       subscribers_.push_back(std::move(subscriber));
     }
     live_ = watchdog_->alive(ros::Time::now().toSec());
@@ -257,13 +262,13 @@ private:
     const std::vector<std::size_t> alive = watchdog_->alive(ros::Time::now().toSec());
     if (alive == live_)
       return;
-    std::string stopped, returned, fused;
+    std::string stopped, waiting, returned, fused;
     for (std::size_t camera = 0; camera < cameras_.size(); ++camera)
     {
       const bool was_live = std::count(live_.begin(), live_.end(), camera) > 0;
       const bool is_live = std::count(alive.begin(), alive.end(), camera) > 0;
       if (was_live && !is_live)
-        stopped += ' ' + cameras_[camera];
+        (heard_[camera] ? stopped : waiting) += ' ' + cameras_[camera];
       if (!was_live && is_live)
         returned += ' ' + cameras_[camera];
       if (is_live)
@@ -273,6 +278,8 @@ private:
       fused = " none";
     if (!stopped.empty())
       ROS_WARN("no objects from%s for %.1f s: fusing%s", stopped.c_str(), camera_timeout_, fused.c_str());
+    if (!waiting.empty())
+      ROS_INFO("waiting for the first objects from%s", waiting.c_str());
     if (!returned.empty())
       ROS_INFO("objects from%s again: fusing%s", returned.c_str(), fused.c_str());
     live_ = alive;
@@ -461,6 +468,7 @@ private:
   std::string points_topic_;
   std::vector<ros::Subscriber> points_subs_;
   std::vector<sensor_msgs::PointCloud2::ConstPtr> latest_points_;
+  std::vector<bool> heard_;  // a camera that never sent is waited for, not reported as stopped
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::vector<std::string> cameras_;

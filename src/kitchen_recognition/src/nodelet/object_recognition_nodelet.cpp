@@ -51,7 +51,9 @@ private:
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<Config>>(reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](Config& config, uint32_t) { configure(config); });
 
-    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(Policy(queue_size_), cloud_sub_, objects_sub_);
+    Policy policy(queue_size_);
+    policy.setReset(true);  // a bag that loops sends the clock back: start pairing afresh, do not stall
+    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(static_cast<const Policy&>(policy), cloud_sub_, objects_sub_);
     sync_->registerCallback(&ObjectRecognitionNodelet::onFrame, this);
 
     // Subscribe only while someone listens to the output.

@@ -89,7 +89,9 @@ protected:
     using Policy = message_filters::sync_policies::ExactTime<M1, M2>;
     auto sub1 = std::make_shared<message_filters::Subscriber<M1>>(pnh_, topic1, queue_size_);
     auto sub2 = std::make_shared<message_filters::Subscriber<M2>>(pnh_, topic2, queue_size_);
-    auto sync = std::make_shared<message_filters::Synchronizer<Policy>>(Policy(queue_size_), *sub1, *sub2);
+    Policy policy(queue_size_);
+    policy.setReset(true);  // a bag that loops sends the clock back: start pairing afresh, do not stall
+    auto sync = std::make_shared<message_filters::Synchronizer<Policy>>(static_cast<const Policy&>(policy), *sub1, *sub2);
     sync->registerCallback(boost::bind(callback, static_cast<Stage*>(this), boost::placeholders::_1, boost::placeholders::_2));
     subscribers_ = { sub1, sub2 };
     sync_ = sync;

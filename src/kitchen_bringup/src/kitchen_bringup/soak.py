@@ -1,0 +1,43 @@
+"""Figures of a soak run (ROS-free): memory growth per process, rates and stalls of output
+topics, and the frame accounting of each camera pipeline."""
+from dataclasses import dataclass, field
+
+
+def rss_kib(pid):
+    """Resident memory of a process in KiB (Linux /proc), None when it is gone."""
+    try:
+        with open('/proc/%d/status' % pid) as status:
+            for line in status:
+                if line.startswith('VmRSS:'):
+                    return int(line.split()[1])
+    except OSError:
+        return None
+    return None
+
+
+def memory_growth(warm, end):
+    """{name: kib} after warm-up and at the end -> {name: {warm_kib, end_kib, growth_percent}}."""
+    out = {}
+    for name, before in warm.items():
+        after = end.get(name)
+        out[name] = {'warm_kib': before, 'end_kib': after,
+                     'growth_percent': None if not before or after is None else 100.0 * (after - before) / before}
+    return out
+
+
+@dataclass
+class TopicCounter:
+    """Arrival times (wall seconds) of one topic during the measured span."""
+    arrivals: list = field(default_factory=list)
+
+    def result(self, start, end):
+        times = [start] + sorted(self.arrivals) + [end]
+        return {'messages': len(self.arrivals), 'rate_hz': len(self.arrivals) / (end - start),
+                'longest_silence_s': max(b - a for a, b in zip(times, times[1:]))}
+
+
+def frame_accounting(inputs, processed, dropped_bad):
+    """A camera's frames: every input frame is processed, dropped as bad input (counted by the
+    stage), or dropped by the queue policy (a stage busy with newer frames keeps queue_size)."""
+    return {'input_frames': inputs, 'processed': processed, 'dropped_bad_input': dropped_bad,
+            'dropped_by_queue': max(0, inputs - processed - dropped_bad)}
