@@ -154,6 +154,15 @@ private:
                              cloud_msg->height);
       return;
     }
+    if (cloud_msg->header.stamp + ros::Duration(1.0) < last_stamp_)
+    {
+      // A looping bag or a restarted simulation: the transforms and tracks kept are of the future.
+      NODELET_WARN("frame stamps went back %.1f s (input restarted?): transforms and object tracks cleared",
+                   (last_stamp_ - cloud_msg->header.stamp).toSec());
+      tf_buffer_->clear();
+      smoother_.reset();
+    }
+    last_stamp_ = cloud_msg->header.stamp;
     Eigen::Vector3f up, viewpoint;
     if (!geometry(cloud_msg->header, up, viewpoint))
       return;
@@ -199,6 +208,7 @@ private:
 
   int queue_size_ = 5;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  ros::Time last_stamp_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;
