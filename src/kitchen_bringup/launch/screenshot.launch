@@ -2,8 +2,8 @@
   <!-- The whole system on a bag with rviz (run under Xvfb by scripts/screenshot); rviz_snapshot
        saves the screen after_s seconds into the task and ends the launch. -->
   <arg name="bag" default="$(dirname)/../../../test_bags/coffee_3cam.bag"/>
-  <arg name="framebuffer" doc="Xvfb's screen dump (Xvfb -fbdir DIR: DIR/Xvfb_screen0)"/>
-  <arg name="png" doc="screenshot to write"/>
+  <arg name="framebuffer" default="/tmp/Xvfb_screen0" doc="Xvfb's screen dump (Xvfb -fbdir DIR: DIR/Xvfb_screen0)"/>
+  <arg name="png" default="$(dirname)/../../../docs/rviz.png" doc="screenshot to write"/>
   <arg name="after_s" default="25.0" doc="seconds into the true action"/>
   <arg name="plot_dir" default="" doc="A2SN activation PNGs go here"/>
 

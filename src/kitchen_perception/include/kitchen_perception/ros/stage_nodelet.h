@@ -144,7 +144,8 @@ private:
     updater_ = std::make_shared<diagnostic_updater::Updater>(nh_, pnh_, getName());
     updater_->setHardwareID(getName());
     updater_->add("processing", this, &StageNodelet::diagnose);
-    diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->update(); });
+    // force_update: update() waits for the next period in ROS time, which a looping bag sets back.
+    diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->force_update(); });
 
     setup();
   }
