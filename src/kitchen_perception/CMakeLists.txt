@@ -107,4 +107,6 @@ if(CATKIN_ENABLE_TESTING)
 
   find_package(rostest REQUIRED)
   add_rostest(test/camera_bag.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  # Empty, NaN, unorganized, colourless, oversized, corrupt clouds, unknown frames, stamps going back.
+  add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
 endif()

@@ -49,9 +49,9 @@ inline bool isFinite(const PointT& p)
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
-/// Largest cloud any stage accepts (a 4K depth image); larger input is refused
-/// rather than processed for seconds.
-constexpr std::size_t kMaxCloudPoints = 3840 * 2160;
+/// Largest cloud any stage accepts (Kinect v2's full-HD registered cloud); larger
+/// input, e.g. ten sd frames in one, is refused rather than processed for seconds.
+constexpr std::size_t kMaxCloudPoints = 1920 * 1080;
 
 /// Counts the points with finite coordinates.
 std::size_t countFinite(const Cloud& cloud);

@@ -3,6 +3,7 @@
 // cuts the cloud to the volume of interest and subsamples it (Preprocessor).
 #include "kitchen_perception/preprocessor.h"
 #include "kitchen_perception/registrar.h"
+#include "kitchen_perception/ros/conversions.h"
 #include "kitchen_perception/ros/stage_nodelet.h"
 
 #include <kitchen_perception/CalibrationConfig.h>
@@ -17,7 +18,8 @@
 
 namespace kitchen_perception
 {
-/// In: ~input (organized camera cloud). Out: ~cut (organized, world frame,
+/// In: ~input (organized camera cloud, checked before conversion: a corrupt or
+/// incomplete message is dropped with the reason). Out: ~cut (organized, world frame,
 /// NaN outside the volume of interest, same pixels as the input), ~subsampled
 /// (VoxelGrid of ~cut), and tf world -> ~registered_frame (the refined camera
 /// pose; the nominal pose comes from tf or ~initial_pose).
@@ -50,9 +52,10 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
 
   void reconfigured(const CalibrationConfig& /*config*/) override { restart_ = true; }
 
-  void callback(const boost::shared_ptr<const CloudMsg>& msg)
+  void callback(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     frame([&] {
+      const Cloud::Ptr cloud = boost::make_shared<Cloud>(cloudFromMsg(*msg));
       const CalibrationConfig config = this->config();
       if (restart_.exchange(false))
       {
@@ -64,24 +67,23 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
       }
       if (!initialised_)
       {
-        registrar_.setInitialTransform(nominalPose(*msg));
+        registrar_.setInitialTransform(nominalPose(msg->header.frame_id));
         initialised_ = true;
       }
-      const Eigen::Isometry3f world_from_camera = registrar_.registerCloud(*msg);
+      const Eigen::Isometry3f world_from_camera = registrar_.registerCloud(*cloud);
       PreprocessorParams params;
       fromConfig(config, params);
-      const PreprocessedClouds clouds =
-          Preprocessor(params).process(pcl::pcl_ptr(msg), world_from_camera, world_frame_);
+      const PreprocessedClouds clouds = Preprocessor(params).process(cloud, world_from_camera, world_frame_);
 
       if (publish_tf_)
-        sendTransform(*msg, world_from_camera);
+        sendTransform(msg->header, world_from_camera);
       cut_pub_.publish(pcl::ros_ptr(clouds.cut));
       subsampled_pub_.publish(pcl::ros_ptr(clouds.subsampled));
     });
   }
 
   /// world <- camera from ~initial_pose [x, y, z, roll, pitch, yaw], else from tf.
-  Eigen::Isometry3f nominalPose(const CloudMsg& msg) const
+  Eigen::Isometry3f nominalPose(const std::string& camera_frame) const
   {
     if (initial_pose_.size() == 6)
     {
@@ -97,16 +99,16 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
       throw std::runtime_error("~initial_pose needs 6 numbers: x y z roll pitch yaw");
     // Throws tf2::TransformException until the camera's tf is there.
     return tf2::transformToEigen(
-               tf_buffer_.lookupTransform(world_frame_, msg.header.frame_id, ros::Time(0), ros::Duration(0.5)))
+               tf_buffer_.lookupTransform(world_frame_, camera_frame, ros::Time(0), ros::Duration(0.5)))
         .cast<float>();
   }
 
-  void sendTransform(const CloudMsg& msg, const Eigen::Isometry3f& world_from_camera)
+  void sendTransform(const std_msgs::Header& header, const Eigen::Isometry3f& world_from_camera)
   {
     geometry_msgs::TransformStamped t = tf2::eigenToTransform(world_from_camera.cast<double>());
-    t.header.stamp = pcl_conversions::fromPCL(msg.header).stamp;
+    t.header.stamp = header.stamp;
     t.header.frame_id = world_frame_;
-    t.child_frame_id = registered_frame_.empty() ? msg.header.frame_id + "_registered" : registered_frame_;
+    t.child_frame_id = registered_frame_.empty() ? header.frame_id + "_registered" : registered_frame_;
     broadcaster_.sendTransform(t);
   }
 

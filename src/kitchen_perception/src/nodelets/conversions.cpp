@@ -1,5 +1,7 @@
 #include "kitchen_perception/ros/conversions.h"
 
+#include <pcl_conversions/pcl_conversions.h>
+
 namespace kitchen_perception
 {
 geometry_msgs::Pose toPose(const OrientedBox& box)
@@ -99,6 +101,50 @@ visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const
     markers.markers.push_back(m);
   }
   return markers;
+}
+
+namespace
+{
+const sensor_msgs::PointField* findField(const sensor_msgs::PointCloud2& msg, const std::string& name)
+{
+  for (const sensor_msgs::PointField& field : msg.fields)
+    if (field.name == name)
+      return &field;
+  return nullptr;
+}
+
+std::string fieldNames(const sensor_msgs::PointCloud2& msg)
+{
+  std::string names;
+  for (const sensor_msgs::PointField& field : msg.fields)
+    names += (names.empty() ? "" : " ") + field.name;
+  return names.empty() ? "none" : names;
+}
+}  // namespace
+
+Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
+{
+  const std::size_t points = static_cast<std::size_t>(msg.width) * msg.height;
+  if (points > kMaxCloudPoints)
+    throw InputError("cloud of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) +
+                     " points is larger than the limit of " + std::to_string(kMaxCloudPoints));
+  if (msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||
+      msg.data.size() != static_cast<std::size_t>(msg.row_step) * msg.height)
+    throw InputError("corrupt cloud: " + std::to_string(msg.data.size()) + " bytes of data for " + std::to_string(msg.width) +
+                     "x" + std::to_string(msg.height) + " points of " + std::to_string(msg.point_step) + " bytes (row_step " +
+                     std::to_string(msg.row_step) + ")");
+  for (const char* name : { "x", "y", "z" })
+  {
+    const sensor_msgs::PointField* field = findField(msg, name);
+    if (!field || field->datatype != sensor_msgs::PointField::FLOAT32 || field->offset + 4 > msg.point_step)
+      throw InputError(std::string("cloud has no float32 '") + name + "' field inside its points (fields: " + fieldNames(msg) + ")");
+  }
+  const sensor_msgs::PointField* colour = findField(msg, "rgb") ? findField(msg, "rgb") : findField(msg, "rgba");
+  if (!colour || colour->offset + 4 > msg.point_step)
+    throw InputError("cloud has no rgb field: objects cannot be recognised by colour (fields: " + fieldNames(msg) + ")");
+  Cloud cloud;
+  pcl::fromROSMsg(msg, cloud);
+  return cloud;
 }
 
 Cloud::Ptr colouredPoints(const Cloud& cloud, const std::vector<const std::vector<int>*>& sets)

@@ -10,6 +10,7 @@
 #include <kitchen_msgs/Object.h>
 #include <kitchen_msgs/Plane.h>
 #include <kitchen_msgs/Surface.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -32,6 +33,11 @@ Surface fromMsg(const kitchen_msgs::Surface& msg);
 /// earlier frames disappear), in namespace `ns`.
 visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const std::vector<OrientedBox>& boxes,
                                            const std::string& ns, float r, float g, float b);
+
+/// A camera cloud message as the pipeline needs it, converted; throws InputError naming
+/// what is wrong first: data length not matching width x height (row_step, point_step),
+/// float32 x, y, z and an rgb/rgba field missing or outside the point, too many points.
+Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg);
 
 /// The points of each index set, each set in its own colour, for rviz.
 Cloud::Ptr colouredPoints(const Cloud& cloud, const std::vector<const std::vector<int>*>& sets);
