@@ -12,11 +12,12 @@ import numpy as np
 
 from . import benchmark, evaluation, plotting
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
-from .engine import Pool
+from .engine import NearestMatching, Pool
 from .errors import A2SNError
 from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, THESIS_TABLE_15_1, Settings
 from .graph import load_graph_dir
 from .kscgr import convert_to_csv
+from .noise import NoiseSettings
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
@@ -52,6 +53,40 @@ def _add_run_options(p):
                    help="learn alpha, beta and the edge weights from the training sequences only")
     g.add_argument("--decay", type=float, default=None, help="decay factor per tick (default %g)" % DEFAULT_DECAY)
     g.add_argument("--rate", type=float, default=None, help="update rate in Hz (default %g)" % DEFAULT_RATE_HZ)
+    _add_matching_options(p)
+
+
+def _add_matching_options(p):
+    g = p.add_argument_group("state matching (issue 9)")
+    g.add_argument("--matching", choices=("exact", "nearest"), default=None,
+                   help="exact: a node is the identical state, the thesis (default); nearest: the observed "
+                        "state activates the nearest known state(s) of each graph")
+    g.add_argument("--missing-penalty", type=float, default=None,
+                   help="nearest: weight of a node's events not observed against the ones matched (default 0.25)")
+    g.add_argument("--count-repeats", action="store_true",
+                   help="nearest: a repeated event is a new event (default: repeats tolerated, counts capped at 1)")
+
+
+def _matching(args, defaults):
+    """None (exact) or a NearestMatching from the options, else from decision.yaml's."""
+    loaded = defaults.get("matching")
+    mode = args.matching or ("nearest" if loaded is not None else "exact")
+    if mode == "exact":
+        if args.missing_penalty is not None or args.count_repeats:
+            raise A2SNError("--missing-penalty and --count-repeats need --matching nearest")
+        return None
+    loaded = loaded or NearestMatching()
+    return NearestMatching(args.missing_penalty if args.missing_penalty is not None else loaded.missing_penalty,
+                           args.count_repeats or loaded.count_repeats)
+
+
+def _add_noise_options(p):
+    g = p.add_argument_group("perception noise on the test sequences only (issue 9)")
+    g.add_argument("--drop-events", type=float, default=0.0, metavar="P", help="each event missed with probability P")
+    g.add_argument("--spurious-events", type=float, default=0.0, metavar="P",
+                   help="per event, an event of another object inserted with probability P")
+    g.add_argument("--confusion", metavar="FILE",
+                   help="object labels swapped by a confusion matrix (e.g. config/thesis_confusion.yaml)")
 
 
 def _add_generation_options(p):
@@ -74,7 +109,8 @@ def _settings(args, defaults=None):
         return value if value is not None else defaults.get(key, default)
     return Settings(alpha=pick(args.alpha, "alpha", THESIS_ALPHA), beta=pick(args.beta, "beta", THESIS_BETA),
                     decay=pick(args.decay, "decay", DEFAULT_DECAY),
-                    rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params)
+                    rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params,
+                    matching=_matching(args, defaults))
 
 
 def _write_json(path, doc):
@@ -108,8 +144,9 @@ def cmd_build(args):
     out = _makedirs(args.out)
     for g in graphs:
         g.export(os.path.join(out, "%s.yaml" % g.action))
+    matching = settings.matching.to_dict() if settings.matching is not None else {"mode": "exact"}
     save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
-                    settings.rate_hz, gamma=params["gamma"], trained=settings.train_params)
+                    settings.rate_hz, gamma=params["gamma"], trained=settings.train_params, matching=matching)
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -122,7 +159,10 @@ ROWS = (("Undetected Action Sequences", "undetected_rate", "%5.1f %%", 100),
         ("False Positives", "false_positive_rate", "%5.1f %%", 100),
         ("Average EDT", "mean_edt", "%5.1f %%", 100),
         ("Average COD", "mean_cod", "%7.2f", 1),
-        ("Accuracy (forced choice at end)", "accuracy", "%5.1f %%", 100))
+        ("Accuracy (forced choice) at 25 %", "accuracy_at_25", "%5.1f %%", 100),
+        ("Accuracy at 50 %", "accuracy_at_50", "%5.1f %%", 100),
+        ("Accuracy at 75 %", "accuracy_at_75", "%5.1f %%", 100),
+        ("Accuracy at the end", "accuracy_at_end", "%5.1f %%", 100))
 
 
 def format_table(columns, rows=ROWS):
@@ -150,9 +190,10 @@ def _num(x):
 def cmd_evaluate(args):
     settings = _settings(args)
     progress = _progress(args)
+    noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
     if args.master_sequences:
         result = evaluation.master_protocol(args.master_sequences, args.train, args.tests, args.seed, settings,
-                                            args.validation, args.hold_present, progress)
+                                            args.validation, args.hold_present, progress, noise)
         columns = [("this run" + (" (trained)" if settings.train_params else ""), result)]
         if "thesis_parameters" in result:
             columns.append(("alpha=5 beta=10", result["thesis_parameters"]))
@@ -162,11 +203,13 @@ def cmd_evaluate(args):
         if args.train_sequences:
             if not args.test_sequences:
                 raise A2SNError("--train-sequences needs --test-sequences")
-            result = evaluation.csv_protocol(args.train_sequences, args.test_sequences, settings, progress)
+            result = evaluation.csv_protocol(args.train_sequences, args.test_sequences, settings, progress, noise,
+                                             args.seed)
         else:
             if not args.leave_one_group_out:
                 raise A2SNError("--sequences needs --leave-one-group-out COLUMN or regex:PATTERN")
-            result = evaluation.logo_protocol(args.sequences, args.leave_one_group_out, settings, progress)
+            result = evaluation.logo_protocol(args.sequences, args.leave_one_group_out, settings, progress, noise,
+                                              args.seed)
         columns = [("A2SN" + (" (trained)" if settings.train_params else ""), result),
                    ("naive Bayes", result["baseline"])]
         print("%d test sequences (%s)" % (result["n_tests"], result["protocol"]))
@@ -184,7 +227,7 @@ def cmd_evaluate_streams(args):
     actions = [g.action for g in run.graphs]
     # A batch lives at most twice the longest training action: its wave has passed by then.
     max_age = 2 * max(s.duration for seqs in run.train_by_action.values() for s in seqs)
-    runner = BatchRunner(Pool(run.graphs, settings.decay), settings.dt, run.params["alpha"], run.params["beta"],
+    runner = BatchRunner(Pool(run.graphs, settings.decay, matching=settings.matching), settings.dt, run.params["alpha"], run.params["beta"],
                          args.period, max_age, args.min_utility)
     out = dict({k: run.params[k] for k in ("alpha", "beta", "gamma")}, period_s=args.period, max_age_s=max_age,
                min_utility=args.min_utility, seed=args.seed)
@@ -237,7 +280,7 @@ def cmd_plot(args):
             raise A2SNError("unknown action %r (known: %s)" % (name, ", ".join(actions)))
     if not args.events:
         sequence = generators[performed].generate(np.random.default_rng(args.sequence_seed))
-    pool = Pool(graphs, settings.decay)
+    pool = Pool(graphs, settings.decay, matching=settings.matching)
     trace = run_sequence(pool, sequence, settings.dt)
     decisions = decide_trace(trace, settings.alpha, settings.beta)
     decided = np.flatnonzero(decisions >= 0)
@@ -322,6 +365,7 @@ def build_parser():
     p.add_argument("--tests", type=int, default=1000, help="generated test sequences (default 1000)")
     _add_generation_options(p)
     _add_run_options(p)
+    _add_noise_options(p)
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_evaluate)
 
@@ -353,6 +397,7 @@ def build_parser():
     g.add_argument("--beta", type=float)
     g.add_argument("--decay", type=float)
     g.add_argument("--rate", type=float)
+    _add_matching_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_plot)
 

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import yaml
 
-from .engine import check_decay, check_rate
+from .engine import check_decay, check_rate, matching_from_dict
 from .errors import A2SNError
 from .sequences import load_yaml
 
@@ -88,7 +88,8 @@ def save_parameters(path, alpha, beta, decay, rate_hz, **extra):
 
 
 def load_parameters(path):
-    """{alpha, beta, decay, rate_hz} from a decision.yaml, validated."""
+    """{alpha, beta, decay, rate_hz} from a decision.yaml, validated, and ``matching`` (None
+    for exact, else an engine.NearestMatching) when the file has it."""
     doc = load_yaml(path)
     if not isinstance(doc, dict) or not {"alpha", "beta", "decay", "rate_hz"} <= set(doc):
         raise A2SNError("%s: needs alpha, beta, decay and rate_hz" % path)
@@ -96,6 +97,7 @@ def load_parameters(path):
         alpha, beta = check_parameters(doc["alpha"], doc["beta"])
         decay = check_decay(doc["decay"])
         rate = check_rate(doc["rate_hz"])
+        matching = {"matching": matching_from_dict(doc["matching"])} if "matching" in doc else {}
     except A2SNError as e:
         raise A2SNError("%s: %s" % (path, e)) from None
-    return {"alpha": alpha, "beta": beta, "decay": decay, "rate_hz": rate}
+    return dict({"alpha": alpha, "beta": beta, "decay": decay, "rate_hz": rate}, **matching)

@@ -13,8 +13,12 @@ Nothing loops over nodes in Python; a tick costs one sparse product per active e
 
 Several *batches* (columns of the value matrix) can run side by side over the same graphs,
 each started at its own time (§13.2.3 "Consecutive Action Recognition", see simulation.py).
+
+``matching=NearestMatching(...)`` replaces the exact rule for recordings (issue 9): activation
+no longer has to follow an edge out of the exact observed state, see NearestMatching.
 """
 import threading
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -35,10 +39,52 @@ def check_rate(rate_hz):
     return float(rate_hz)
 
 
-class Pool:
-    """The competing graphs of one recognition run. Thread-safe: one lock guards all state."""
+@dataclass(frozen=True)
+class NearestMatching:
+    """Match the observed state to the nearest known state(s) instead of the identical one.
 
-    def __init__(self, graphs, decay=0.9, n_batches=1):
+    Each batch keeps its observed state: the multiset of event onsets (an event becoming
+    active) since the batch started. Every tick, each node n gets the match score
+
+        q_n = sum_e w_e min(s_e, n_e) - missing_penalty * sum_e w_e max(n_e - s_e, 0)
+
+    (s observed counts, n_e the node's counts, w_e the weight of the graph's edges triggered
+    by e, i.e. the learned edge weights). The nodes of highest score of each graph (ties all)
+    receive q_n when it is > 0, then every node decays: ``v <- decay * (v + q)``. Onsets the
+    graph has never seen (unexpected events) earn nothing; a node's events not observed yet
+    (missed events, other orders) only lower its score; with ``count_repeats`` False both
+    counts are capped at 1, so repeated events are tolerated. maxNodeVal is the highest value
+    without the depth correction: q already grows with the events matched.
+    """
+    missing_penalty: float = 0.25
+    count_repeats: bool = False
+
+    def __post_init__(self):
+        if isinstance(self.missing_penalty, bool) or not isinstance(self.missing_penalty, (int, float)) \
+                or not 0.0 <= self.missing_penalty < float("inf"):
+            raise A2SNError("missing penalty must be a number >= 0, got %r" % (self.missing_penalty,))
+
+    def to_dict(self):
+        return {"mode": "nearest", "missing_penalty": float(self.missing_penalty),
+                "count_repeats": bool(self.count_repeats)}
+
+
+def matching_from_dict(doc):
+    """None (exact, the thesis) or a NearestMatching from decision.yaml's ``matching``."""
+    if doc is None or doc == "exact" or (isinstance(doc, dict) and doc.get("mode") == "exact"):
+        return None
+    if not isinstance(doc, dict) or doc.get("mode") != "nearest":
+        raise A2SNError("matching must be exact or {mode: nearest, missing_penalty, count_repeats}")
+    return NearestMatching(doc.get("missing_penalty", 0.25), bool(doc.get("count_repeats", False)))
+
+
+class Pool:
+    """The competing graphs of one recognition run. Thread-safe: one lock guards all state.
+
+    ``matching`` None is the thesis's exact rule, a NearestMatching the tolerant one.
+    """
+
+    def __init__(self, graphs, decay=0.9, n_batches=1, matching=None):
         self.graphs = list(graphs)
         if not self.graphs:
             raise A2SNError("a pool needs at least one graph")
@@ -69,10 +115,37 @@ class Pool:
             matrix = sp.csr_matrix((val[sel], (row_of_edge, src[sel])), shape=(len(rows), self.n_nodes))
             self._by_trigger[int(event)] = (rows, matrix)
         self.events = sorted(self._by_trigger)
+        self.matching = matching
+        if matching is not None:
+            self._compile_nearest(trig, val)
         self._lock = threading.Lock()
         self._active = ()
         self._values = None
         self.reset(n_batches)
+
+    def _compile_nearest(self, trig, val):
+        """Dense node-state counts and per-graph event weights for NearestMatching."""
+        column = {e: i for i, e in enumerate(self.events)}
+        cap = None if self.matching.count_repeats else 1
+        self._node_counts = np.zeros((self.n_nodes, len(self.events)))
+        self._event_weights = np.zeros((self.n_nodes, len(self.events)))
+        self._not_start = np.ones(self.n_nodes, dtype=bool)
+        self._not_start[self.offsets[:-1]] = False
+        for graph_index, (off, g) in enumerate(zip(self.offsets, self.graphs)):
+            weight = {}
+            for _, _, d in g.graph.edges(data=True):
+                weight[d["trigger"]] = max(weight.get(d["trigger"], 0.0), d["weight"])
+            rows = slice(off, off + g.n_nodes)
+            for e, w in weight.items():
+                self._event_weights[rows, column[e]] = w
+            for n, state in g.graph.nodes(data="state"):
+                for e in set(state.events):
+                    self._node_counts[off + n, column[e]] = min(state.count(e), cap or state.count(e))
+        self._column = column
+        self._cap = cap
+        weighted = self._node_counts * self._event_weights
+        self._weighted_counts = sp.csr_matrix(weighted)
+        self._weighted_totals = weighted.sum(axis=1)
 
     # ------------------------------------------------------------------ running
     def update_events(self, events):
@@ -83,6 +156,8 @@ class Pool:
 
     def update(self):
         """One tick of the activation spreading rule (module docstring)."""
+        if self.matching is not None:
+            return self._update_nearest()
         with self._lock:
             values = self._values
             messages = [(rows, matrix @ values) for rows, matrix in
@@ -91,24 +166,56 @@ class Pool:
                 values[rows] += message
             values *= self.decay
 
+    def _update_nearest(self):
+        """One tick of NearestMatching (its docstring): onsets into the observed states, the
+        best-matching nodes of each graph receive their score, everything decays."""
+        with self._lock:
+            onsets = [self._column[e] for e in self._active if e in self._column and e not in self._previous]
+            self._previous = set(self._active)
+            self._observed[onsets] += 1
+            if self._cap is not None:
+                np.minimum(self._observed, self._cap, out=self._observed)
+            if self._cap == 1:  # 0/1 counts: min(n, s) = n s, a single sparse product
+                matched = self._weighted_counts @ self._observed
+                missing = self._weighted_totals[:, None] - matched
+            else:
+                counts, weights = self._node_counts[:, :, None], self._event_weights[:, :, None]
+                observed = self._observed[None, :, :]
+                matched = (weights * np.minimum(counts, observed)).sum(axis=1)
+                missing = (weights * np.maximum(counts - observed, 0.0)).sum(axis=1)
+            score = matched - self.matching.missing_penalty * missing  # (nodes, batches)
+            score[~self._not_start] = -np.inf
+            best = np.maximum.reduceat(score, self.offsets[:-1], axis=0)
+            nearest = (score == np.repeat(best, np.diff(self.offsets), axis=0)) & (score > 0)
+            self._values += np.where(nearest, score, 0.0)
+            self._values *= self.decay
+
     def reset(self, n_batches=1):
         """New run: start nodes 1, all other nodes 0, ``n_batches`` batches, no active event."""
         with self._lock:
             self._values = np.zeros((self.n_nodes, n_batches))
             self._values[self.offsets[:-1]] = 1.0
             self._active = ()
+            self._previous = set()
+            self._observed = np.zeros((len(self.events), n_batches))
 
     def add_batch(self):
-        """Start one more batch (a fresh activation wave); returns its column index."""
+        """Start one more batch (a fresh activation wave); returns its column index. Under
+        NearestMatching its observed state starts with the events active now."""
         with self._lock:
             column = np.zeros((self.n_nodes, 1))
             column[self.offsets[:-1]] = 1.0
             self._values = np.hstack([self._values, column])
+            observed = np.zeros((len(self.events), 1))
+            if self.matching is not None:
+                observed[[self._column[e] for e in self._previous if e in self._column]] = 1.0
+            self._observed = np.hstack([self._observed, observed])
             return self._values.shape[1] - 1
 
     def remove_batches(self, columns):
         with self._lock:
             self._values = np.delete(self._values, list(columns), axis=1)
+            self._observed = np.delete(self._observed, list(columns), axis=1)
 
     # ------------------------------------------------------------------ reading
     @property
@@ -132,5 +239,8 @@ class Pool:
     def max_values(self):
         """maxNodeVal per graph (§12.3): highest depth-corrected value, shape (graphs, batches)."""
         with self._lock:
-            corrected = self._values * self.inv_depth[:, None]
+            if self.matching is None:
+                corrected = self._values * self.inv_depth[:, None]
+            else:  # no depth correction (NearestMatching), start nodes left out all the same
+                corrected = np.where(self._not_start[:, None], self._values, 0.0)
         return np.maximum.reduceat(corrected, self.offsets[:-1], axis=0)

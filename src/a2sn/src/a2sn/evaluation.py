@@ -13,6 +13,7 @@ from .decision import check_parameters, decide_trace
 from .engine import Pool, check_decay, check_rate
 from .errors import A2SNError
 from .metrics import evaluate_runs
+from .noise import NoiseSettings
 from .sequences import (generate_sequences, generate_tests, group_by_action, load_labelled_sequences,
                         load_master_sequences)
 from .simulation import run_sequences
@@ -33,6 +34,7 @@ class Settings:
     decay: float = DEFAULT_DECAY
     rate_hz: float = DEFAULT_RATE_HZ
     train_params: bool = False
+    matching: object = None  # None: the thesis's exact states; engine.NearestMatching: nearest states
 
     def __post_init__(self):
         check_parameters(self.alpha, self.beta)
@@ -47,7 +49,8 @@ class Settings:
 def fit(train_by_action, objects, settings, validation=None, progress=None):
     """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta."""
     if settings.train_params:
-        params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress)
+        params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
+                       matching=settings.matching)
     else:
         params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": 0.0}
     return build_graphs(train_by_action, objects, params["gamma"]), params
@@ -55,7 +58,7 @@ def fit(train_by_action, objects, settings, validation=None, progress=None):
 
 def run_a2sn(graphs, tests, alpha, beta, settings, progress=None):
     """(traces, decisions) of the test sequences."""
-    traces = run_sequences(Pool(graphs, settings.decay), tests, settings.dt, progress)
+    traces = run_sequences(Pool(graphs, settings.decay, matching=settings.matching), tests, settings.dt, progress)
     return traces, [decide_trace(t, alpha, beta) for t in traces]
 
 
@@ -73,10 +76,15 @@ def _score(traces, decisions, tests, actions, settings):
 
 def _parameters(params, settings):
     out = {"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
-           "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params}
+           "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
+           "matching": _matching_doc(settings)}
     if settings.train_params:
         out["training"] = {k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")}
     return out
+
+
+def _matching_doc(settings):
+    return settings.matching.to_dict() if settings.matching is not None else {"mode": "exact"}
 
 
 @dataclass
@@ -89,45 +97,54 @@ class MasterRun:
     params: dict
     test_rng: np.random.Generator
     stream_rng: np.random.Generator
+    noise_rng: np.random.Generator
 
 
 def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=True, progress=None):
     """Graphs from ``n_train`` generated sequences per action, parameters trained if asked.
 
-    Training, test, validation and stream sequences come from four independent random
-    streams of ``seed`` (numpy SeedSequence.spawn): training never sees a test sequence.
+    Training, test, validation, stream sequences and the test noise come from five
+    independent random streams of ``seed`` (numpy SeedSequence.spawn): training never sees
+    a test sequence.
     """
     if n_train < 1 or (settings.train_params and n_validation < 1):
         raise A2SNError("--train and --validation must be >= 1")
     objects, generators = load_master_sequences(path)
-    train_rng, test_rng, validation_rng, stream_rng = (
-        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(4))
+    train_rng, test_rng, validation_rng, stream_rng, noise_rng = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(5))
     train_by_action = generate_sequences(generators, n_train, train_rng, hold_present)
     validation = None
     if settings.train_params:
         generated = generate_sequences(generators, n_validation, validation_rng, hold_present)
         validation = [s for seqs in generated.values() for s in seqs]
     graphs, params = fit(train_by_action, objects, settings, validation, progress)
-    return MasterRun(objects, generators, train_by_action, graphs, params, test_rng, stream_rng)
+    return MasterRun(objects, generators, train_by_action, graphs, params, test_rng, stream_rng, noise_rng)
+
+
+def _all(train_by_action):
+    return [s for seqs in train_by_action.values() for s in seqs]
 
 
 def master_protocol(path, n_train, n_tests, seed, settings, n_validation=100, hold_present=True,
-                    progress=None):
-    """Thesis §15.2: graphs from ``n_train`` sequences per action, ``n_tests`` random tests.
+                    progress=None, noise=None):
+    """Thesis §15.2: graphs from ``n_train`` sequences per action, ``n_tests`` random tests
+    (with ``noise``, a NoiseSettings, applied to the tests only).
 
     With ``train_params`` the result also holds the figures of the thesis's alpha = 5,
     beta = 10 with uniform weights on the same tests (key ``thesis_parameters``).
     """
     if n_tests < 1:
         raise A2SNError("--tests must be >= 1")
+    noise = noise or NoiseSettings()
     run = master_graphs(path, n_train, seed, settings, n_validation, hold_present, progress)
     tests = generate_tests(run.generators, n_tests, run.test_rng, hold_present)
+    tests = noise.build(run.objects, _all(run.train_by_action)).apply_all(tests, run.noise_rng)
     actions = [g.action for g in run.graphs]
     traces, decisions = run_a2sn(run.graphs, tests, run.params["alpha"], run.params["beta"], settings, progress)
     result = _score(traces, decisions, tests, actions, settings)
     result.update(_parameters(run.params, settings))
     result.update(protocol="master-sequences", seed=seed, n_train=n_train, hold_present=hold_present,
-                  graph_nodes={g.action: g.n_nodes for g in run.graphs})
+                  graph_nodes={g.action: g.n_nodes for g in run.graphs}, noise=noise.describe())
     if settings.train_params:
         plain = build_graphs(run.train_by_action, run.objects, 0.0)
         traces, decisions = run_a2sn(plain, tests, THESIS_ALPHA, THESIS_BETA, settings)
@@ -136,26 +153,29 @@ def master_protocol(path, n_train, n_tests, seed, settings, n_validation=100, ho
     return result
 
 
-def _recordings(train_seqs, tests, objects, settings, progress=None):
-    """A2SN (leave-one-out training if asked) and the naive Bayes baseline on the same tests."""
+def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None):
+    """A2SN (leave-one-out training if asked) and the naive Bayes baseline on the same tests,
+    made noisy first; returns the runs, the actions, the parameters and the noisy tests."""
     train_by_action = group_by_action(train_seqs)
+    tests = noise.build(objects, train_seqs).apply_all(tests, rng)
     graphs, params = fit(train_by_action, objects, settings, None, progress)
     actions = [g.action for g in graphs]
     traces, decisions = run_a2sn(graphs, tests, params["alpha"], params["beta"], settings)
     bayes = NaiveBayes(train_by_action)
     runs = [bayes.run(s, settings.dt) for s in tests]
-    return (traces, decisions, [p for p, _ in runs], [d for _, d in runs]), actions, params
+    return (traces, decisions, [p for p, _ in runs], [d for _, d in runs]), actions, params, tests
 
 
-def csv_protocol(train_csv, test_csv, settings, progress=None):
+def csv_protocol(train_csv, test_csv, settings, progress=None, noise=None, seed=0):
     """Graphs from one labelled CSV, tested on another; naive Bayes baseline beside."""
+    noise = noise or NoiseSettings()
     objects, (train_seqs, tests) = load_labelled_sequences(train_csv, test_csv)
-    (traces, decisions, posteriors, nb_decisions), actions, params = _recordings(
-        train_seqs, tests, objects, settings, progress)
+    (traces, decisions, posteriors, nb_decisions), actions, params, tests = _recordings(
+        train_seqs, tests, objects, settings, noise, np.random.default_rng(seed), progress)
     result = _score(traces, decisions, tests, actions, settings)
     result.update(_parameters(params, settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, actions, settings), name="naive Bayes")
-    result["protocol"] = "train/test CSV"
+    result.update(protocol="train/test CSV", noise=noise.describe(), seed=seed)
     return result
 
 
@@ -176,8 +196,10 @@ def group_of(sequence, rule):
     return sequence.attributes[rule]
 
 
-def logo_protocol(csv_path, rule, settings, progress=None):
+def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     """Leave-one-group-out over one labelled CSV: each group in turn is the test set."""
+    noise = noise or NoiseSettings()
+    rng = np.random.default_rng(seed)
     objects, (sequences,) = load_labelled_sequences(csv_path)
     groups = sorted({group_of(s, rule) for s in sequences})
     if len(groups) < 2:
@@ -190,7 +212,7 @@ def logo_protocol(csv_path, rule, settings, progress=None):
         missing = sorted(set(all_actions) - {s.action for s in train_seqs})
         if missing:
             raise A2SNError("without group %s no sequence of %s is left for training" % (group, ", ".join(missing)))
-        fold_runs, actions, params = _recordings(train_seqs, held_out, objects, settings)
+        fold_runs, actions, params, held_out = _recordings(train_seqs, held_out, objects, settings, noise, rng)
         tests += held_out
         runs.append(fold_runs)
         folds.append({"group": group, "n_tests": len(held_out), "alpha": params["alpha"],
@@ -199,7 +221,8 @@ def logo_protocol(csv_path, rule, settings, progress=None):
     result = _score(traces, decisions, tests, all_actions, settings)
     # Trained parameters differ per fold ("folds"); the top-level values are their medians.
     result.update({k: float(np.median([f[k] for f in folds])) for k in ("alpha", "beta", "gamma")},
-                  decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params)
+                  decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params,
+                  matching=_matching_doc(settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, all_actions, settings), name="naive Bayes")
-    result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds)
+    result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds, noise=noise.describe(), seed=seed)
     return result

@@ -11,11 +11,16 @@ Per test sequence, from its per-tick decisions (decision.decide_trace) and max v
   +inf when every other graph is still at 0: those are counted, not averaged);
 - ACOD = COD averaged over the ticks of the whole runtime where another graph is above 0;
 - accuracy = forced choice at the end: the graph with the strictly highest maxNodeVal at the
-  last tick is the correct one (used for real recordings, next to the baseline).
+  last tick is the correct one (used for real recordings, next to the baseline);
+  ``accuracy_at_end`` is the same figure, ``accuracy_at_25/50/75`` the forced choice at the
+  tick where 25/50/75 % of the sequence's ticks are done (tick ceil(f * ticks)).
 """
 import numpy as np
 
 from .decision import NONE
+
+#: Fractions of each sequence after which the forced-choice accuracy is reported.
+ACCURACY_FRACTIONS = (0.25, 0.5, 0.75)
 
 
 def pad_traces(traces, fill=0.0):
@@ -61,10 +66,10 @@ def evaluate(decisions, traces, lengths, labels, durations, dt, actions=None):
     with np.errstate(invalid="ignore"):
         acod = np.where(acod_ticks, cod_all, 0.0).sum(axis=1) / acod_ticks.sum(axis=1)
 
-    last = traces[np.arange(n), np.asarray(lengths) - 1]
-    order = np.sort(last, axis=1)
-    strict = order[:, -1] > (order[:, -2] if traces.shape[2] > 1 else 0.0)
-    accurate = strict & (last.argmax(axis=1) == labels)
+    lengths = np.asarray(lengths)
+    accuracy = {"accuracy_at_%d" % round(100 * f): _forced_choice(traces, np.ceil(f * lengths - 1e-9) - 1, labels)
+                for f in ACCURACY_FRACTIONS}
+    accuracy["accuracy_at_end"] = _forced_choice(traces, lengths - 1, labels)
 
     result = {
         "n_tests": int(n),
@@ -75,14 +80,24 @@ def evaluate(decisions, traces, lengths, labels, durations, dt, actions=None):
         "mean_cod": float(cod_tp[np.isfinite(cod_tp)].mean()) if np.isfinite(cod_tp).any() else None,
         "n_cod_infinite": int((~np.isfinite(cod_tp)).sum()),
         "mean_acod": float(np.nanmean(acod)) if np.isfinite(acod).any() else None,
-        "accuracy": float(accurate.mean()),
+        "accuracy": accuracy["accuracy_at_end"],
     }
+    result.update(accuracy)
     if actions is not None:
         result["per_action"] = {
             a: {"n_tests": int((labels == i).sum()),
                 "true_positive_rate": float(tp[labels == i].mean()) if (labels == i).any() else None}
             for i, a in enumerate(actions)}
     return result
+
+
+def _forced_choice(traces, ticks, labels):
+    """Fraction of sequences whose strictly highest graph at tick ``ticks[i]`` is the label."""
+    ticks = np.maximum(np.asarray(ticks, dtype=int), 0)
+    values = traces[np.arange(len(traces)), ticks]
+    order = np.sort(values, axis=1)
+    strict = order[:, -1] > (order[:, -2] if traces.shape[2] > 1 else 0.0)
+    return float((strict & (values.argmax(axis=1) == labels)).mean())
 
 
 def evaluate_runs(traces, decisions, labels, durations, dt, actions=None):

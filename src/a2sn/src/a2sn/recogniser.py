@@ -36,9 +36,10 @@ class RecognitionState:
 
 
 def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_params=False, **overrides):
-    """Graphs and {alpha, beta, decay, rate_hz}: from a graph directory (with its
-    decision.yaml if present) or built from master sequences like ``a2sn build``;
-    ``overrides`` (None values ignored) replace the loaded parameters."""
+    """Graphs and {alpha, beta, decay, rate_hz} (and ``matching`` when decision.yaml or the
+    overrides give it): from a graph directory (with its decision.yaml if present) or built
+    from master sequences like ``a2sn build``; ``overrides`` (None values ignored) replace
+    the loaded parameters."""
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if bool(graphs_dir) == bool(master_sequences):
         raise A2SNError("give exactly one of graphs_dir and master_sequences")
@@ -64,13 +65,13 @@ class Recogniser:
     """Event extraction + a batch pool + the decision, with a short history for plotting."""
 
     def __init__(self, graphs, extractor, alpha, beta, decay, rate_hz, batch_period_s=10.0,
-                 max_batch_age_s=120.0, min_utility=1e-3, history_s=120.0):
+                 max_batch_age_s=120.0, min_utility=1e-3, history_s=120.0, matching=None):
         self.actions = [g.action for g in graphs]
         self.objects = KitchenObjects(graphs[0].objects)
         self.extractor = extractor
         self.dt = 1.0 / check_rate(rate_hz)
         period = batch_period_s if batch_period_s > 0 else float("inf")
-        self.runner = BatchRunner(Pool(graphs, decay), self.dt, alpha, beta, period, max_batch_age_s, min_utility)
+        self.runner = BatchRunner(Pool(graphs, decay, matching=matching), self.dt, alpha, beta, period, max_batch_age_s, min_utility)
         self._lock = threading.Lock()
         self._events = []
         self._history = deque(maxlen=max(1, int(history_s / self.dt)))

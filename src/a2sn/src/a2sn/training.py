@@ -116,11 +116,11 @@ def _median_cod(decisions, traces, labels):
         return float(np.median(np.where(other > 0, own / other, np.inf)))
 
 
-def validation_traces(train_by_action, objects, gamma, decay, dt, validation=None):
+def validation_traces(train_by_action, objects, gamma, decay, dt, validation=None, matching=None):
     """Traces, labels (graph indices) and durations of the validation runs (module docstring)."""
     actions = sorted(train_by_action)
     if validation is not None:
-        pool = Pool(build_graphs(train_by_action, objects, gamma), decay)
+        pool = Pool(build_graphs(train_by_action, objects, gamma), decay, matching=matching)
         runs = [(pool, seq) for seq in validation]
     else:
         runs = []
@@ -130,7 +130,7 @@ def validation_traces(train_by_action, objects, gamma, decay, dt, validation=Non
                 continue
             for i, held_out in enumerate(seqs):
                 reduced = dict(train_by_action, **{action: seqs[:i] + seqs[i + 1:]})
-                runs.append((Pool(build_graphs(reduced, objects, gamma), decay), held_out))
+                runs.append((Pool(build_graphs(reduced, objects, gamma), decay, matching=matching), held_out))
         if not runs:
             raise A2SNError("leave-one-out training needs at least 2 training sequences of an action")
     traces = [run_sequences(pool, [seq], dt)[0] for pool, seq in runs]
@@ -139,14 +139,15 @@ def validation_traces(train_by_action, objects, gamma, decay, dt, validation=Non
     return traces, labels, durations
 
 
-def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, progress=None):
+def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, progress=None, matching=None):
     """Learn gamma (edge weights), alpha and beta; returns the best parameters found."""
     unknown = {seq.action for seq in validation or ()} - set(train_by_action)
     if unknown:
         raise A2SNError("validation sequences of untrained action(s): %s" % ", ".join(sorted(unknown)))
     best = None
     for gamma in progress(gammas) if progress else gammas:
-        traces, labels, durations = validation_traces(train_by_action, objects, gamma, decay, dt, validation)
+        traces, labels, durations = validation_traces(train_by_action, objects, gamma, decay, dt, validation,
+                                                      matching)
         found = search_decision(traces, labels, durations, dt)
         if best is None or found["objective"] > best["objective"] + 1e-12:
             best = dict(found, gamma=float(gamma), n_validation=len(traces),
