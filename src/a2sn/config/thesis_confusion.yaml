@@ -1,6 +1,6 @@
 # Thesis Fig 14.1 (§14.1): normalised confusion matrix of the object recogniser, ten objects,
 # 1,000 frames. Rows: true label, columns: predicted label (the matrix as printed; rows are
-# normalised on loading, the yogurt row sums to 1.01 there).
+# normalised on loading: the nesquik and yogurt rows sum to 1.01 there).
 # `objects` maps the thesis's labels to the objects of master_sequences.yaml as labels.yaml
 # does (the thesis's plain "sugar" cylinder is the object sugar, like acorsugar). When two
 # labels are one object (nescafe and marcillacafe are both coffee) the object's row is the

@@ -155,3 +155,53 @@ def test_module_imports_neither_rospy_nor_matplotlib():
     env = dict(os.environ, PYTHONPATH=os.path.join(PACKAGE, "src"))
     result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
+
+
+def _tiny_csv(tmp_path):
+    header = "sequence,action,object,event,start_s,end_s,subject\n"
+    rows = "".join("s%d%s,%s,%s,present,0,9,p%d\ns%d%s,%s,mug,present,2,9,p%d\ns%d%s,%s,%s,moving,4,9,p%d\n"
+                   % (i, a, a, o, i, i, a, a, i, i, a, a, o, i)
+                   for i in range(3) for a, o in (("tea", "teabag"), ("soup", "pot")))
+    path = tmp_path / "s.csv"
+    path.write_text(header + rows)
+    return path
+
+
+def test_noise_and_nearest_matching_options_on_a_tiny_csv(tmp_path):
+    csv, out = _tiny_csv(tmp_path), tmp_path / "r.json"
+    argv = ["--no-progress", "evaluate", "--sequences", str(csv), "--leave-one-group-out", "subject",
+            "--matching", "nearest", "--missing-penalty", "0.5", "--alpha", "0.1", "--beta", "0.1",
+            "--drop-events", "0.3", "--spurious-events", "0.3", "--seed", "3", "--json", str(out)]
+    assert main(argv) == 0
+    first = json.loads(out.read_text())
+    assert first["matching"] == {"mode": "nearest", "missing_penalty": 0.5, "count_repeats": False}
+    assert first["noise"] == {"drop_events": 0.3, "spurious_events": 0.3, "confusion": None}
+    for key in ("accuracy_at_25", "accuracy_at_50", "accuracy_at_75", "accuracy_at_end"):
+        assert 0 <= first[key] <= 1 and 0 <= first["baseline"][key] <= 1
+    assert main(argv) == 0 and json.loads(out.read_text()) == first  # the seed fixes the noise
+    assert main(argv[:-2] + ["--drop-events", "0", "--spurious-events", "0", "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["accuracy_at_end"] == 1.0  # without noise the tiny task is easy
+
+
+def test_confusion_option_on_the_thesis_protocol(tmp_path):
+    out = tmp_path / "r.json"
+    confusion = os.path.join(PACKAGE, "config", "thesis_confusion.yaml")
+    assert main(["--no-progress", "evaluate", "--master-sequences", MASTER_SEQUENCES, "--tests", "20",
+                 "--confusion", confusion, "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["noise"]["confusion"] == confusion
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["--drop-events", "1.5"], "--drop-events must be a probability"),
+    (["--missing-penalty", "1"], "need --matching nearest"),
+    (["--noisy-validation"], "needs --train-params")])
+def test_bad_noise_and_matching_options_exit_2(argv, text):
+    check_error(a2sn("evaluate", "--master-sequences", MASTER_SEQUENCES, "--tests", "5", *argv), 2, text)
+
+
+def test_build_records_nearest_matching_for_the_node(tmp_path):
+    csv, out = _tiny_csv(tmp_path), tmp_path / "g"
+    assert main(["--no-progress", "build", "--sequences", str(csv), "--matching", "nearest", "--out", str(out)]) == 0
+    from a2sn.recogniser import load_graphs
+    _, params = load_graphs(graphs_dir=str(out))
+    assert params["matching"].missing_penalty == 0.25

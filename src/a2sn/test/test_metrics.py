@@ -68,3 +68,10 @@ def test_rates_average_over_sequences():
     assert (r["true_positive_rate"], r["false_positive_rate"], r["undetected_rate"]) == (0.5, 0.25, 0.25)
     assert r["mean_edt"] == pytest.approx((2 / 3 + 1 / 3) / 2)
     assert not math.isnan(r["mean_acod"])
+
+
+def test_accuracy_at_fractions_is_the_forced_choice_after_that_share_of_the_ticks():
+    # 4 ticks: 25 % -> tick 0, 50 % -> tick 1, 75 % -> tick 2, end -> tick 3
+    r = run([N] * 4, trace=[[2, 1], [1, 2], [2, 1], [1, 1]])
+    assert (r["accuracy_at_25"], r["accuracy_at_50"], r["accuracy_at_75"], r["accuracy_at_end"]) == (1, 0, 1, 0)
+    assert r["accuracy"] == r["accuracy_at_end"]

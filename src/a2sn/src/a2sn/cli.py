@@ -65,6 +65,8 @@ def _add_matching_options(p):
                    help="nearest: weight of a node's events not observed against the ones matched (default 0.25)")
     g.add_argument("--count-repeats", action="store_true",
                    help="nearest: a repeated event is a new event (default: repeats tolerated, counts capped at 1)")
+    g.add_argument("--matching-confusion", metavar="FILE",
+                   help="nearest: an observed object also counts for the objects the perception confuses with it")
 
 
 def _matching(args, defaults):
@@ -72,12 +74,12 @@ def _matching(args, defaults):
     loaded = defaults.get("matching")
     mode = args.matching or ("nearest" if loaded is not None else "exact")
     if mode == "exact":
-        if args.missing_penalty is not None or args.count_repeats:
-            raise A2SNError("--missing-penalty and --count-repeats need --matching nearest")
+        if args.missing_penalty is not None or args.count_repeats or args.matching_confusion:
+            raise A2SNError("--missing-penalty, --count-repeats and --matching-confusion need --matching nearest")
         return None
     loaded = loaded or NearestMatching()
     return NearestMatching(args.missing_penalty if args.missing_penalty is not None else loaded.missing_penalty,
-                           args.count_repeats or loaded.count_repeats)
+                           args.count_repeats or loaded.count_repeats, args.matching_confusion or loaded.confusion)
 
 
 def _add_noise_options(p):
@@ -87,6 +89,9 @@ def _add_noise_options(p):
                    help="per event, an event of another object inserted with probability P")
     g.add_argument("--confusion", metavar="FILE",
                    help="object labels swapped by a confusion matrix (e.g. config/thesis_confusion.yaml)")
+    g.add_argument("--noisy-validation", action="store_true",
+                   help="thesis protocol with --train-params: the same noise on the generated validation "
+                        "sequences (an independent stream), so the parameters suit the noisy perception")
 
 
 def _add_generation_options(p):
@@ -193,13 +198,16 @@ def cmd_evaluate(args):
     noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
     if args.master_sequences:
         result = evaluation.master_protocol(args.master_sequences, args.train, args.tests, args.seed, settings,
-                                            args.validation, args.hold_present, progress, noise)
+                                            args.validation, args.hold_present, progress, noise,
+                                            args.noisy_validation)
         columns = [("this run" + (" (trained)" if settings.train_params else ""), result)]
         if "thesis_parameters" in result:
-            columns.append(("alpha=5 beta=10", result["thesis_parameters"]))
+            columns.append(("thesis: exact, a5 b10", result["thesis_parameters"]))
         columns.append(("thesis Table 15.1", dict(THESIS_TABLE_15_1, alpha=THESIS_ALPHA, beta=THESIS_BETA, gamma=0.0)))
         print("%d tests, %d training sequences per action, seed %d" % (result["n_tests"], args.train, args.seed))
     else:
+        if args.noisy_validation:
+            raise A2SNError("--noisy-validation is for the thesis protocol (--master-sequences)")
         if args.train_sequences:
             if not args.test_sequences:
                 raise A2SNError("--train-sequences needs --test-sequences")

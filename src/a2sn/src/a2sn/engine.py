@@ -25,6 +25,8 @@ import scipy.sparse as sp
 
 from .errors import A2SNError
 from .graph import check_pool_graphs
+from .noise import load_confusion
+from .objects import KitchenObjects
 
 
 def check_decay(decay):
@@ -55,9 +57,15 @@ class NearestMatching:
     (missed events, other orders) only lower its score; with ``count_repeats`` False both
     counts are capped at 1, so repeated events are tolerated. maxNodeVal is the highest value
     without the depth correction: q already grows with the events matched.
+
+    ``confusion`` (a confusion-matrix YAML, noise.load_confusion) makes the match aware of the
+    perception's mistakes: an observed event of object o' counts for a node's event of object o
+    (same kind) by the likelihood ratio P(o' | o) / max_f P(o' | f), 1 for o' = o without
+    confusion; s_e above is then the best such count over the observed events.
     """
     missing_penalty: float = 0.25
     count_repeats: bool = False
+    confusion: str = None
 
     def __post_init__(self):
         if isinstance(self.missing_penalty, bool) or not isinstance(self.missing_penalty, (int, float)) \
@@ -65,8 +73,11 @@ class NearestMatching:
             raise A2SNError("missing penalty must be a number >= 0, got %r" % (self.missing_penalty,))
 
     def to_dict(self):
-        return {"mode": "nearest", "missing_penalty": float(self.missing_penalty),
-                "count_repeats": bool(self.count_repeats)}
+        doc = {"mode": "nearest", "missing_penalty": float(self.missing_penalty),
+               "count_repeats": bool(self.count_repeats)}
+        if self.confusion:
+            doc["confusion"] = self.confusion
+        return doc
 
 
 def matching_from_dict(doc):
@@ -75,7 +86,8 @@ def matching_from_dict(doc):
         return None
     if not isinstance(doc, dict) or doc.get("mode") != "nearest":
         raise A2SNError("matching must be exact or {mode: nearest, missing_penalty, count_repeats}")
-    return NearestMatching(doc.get("missing_penalty", 0.25), bool(doc.get("count_repeats", False)))
+    return NearestMatching(doc.get("missing_penalty", 0.25), bool(doc.get("count_repeats", False)),
+                           doc.get("confusion"))
 
 
 class Pool:
@@ -143,9 +155,27 @@ class Pool:
                     self._node_counts[off + n, column[e]] = min(state.count(e), cap or state.count(e))
         self._column = column
         self._cap = cap
+        self._could_be = self._confusion_ratios() if self.matching.confusion else None
         weighted = self._node_counts * self._event_weights
         self._weighted_counts = sp.csr_matrix(weighted)
         self._weighted_totals = weighted.sum(axis=1)
+
+    def _confusion_ratios(self):
+        """(observed event, node event) likelihood ratios of NearestMatching.confusion."""
+        if self.graphs[0].objects is None:
+            raise A2SNError("matching with a confusion matrix needs graphs that carry their object list")
+        confusion = load_confusion(self.matching.confusion, KitchenObjects(self.graphs[0].objects))
+        objects = sorted({e // 10 for e in self.events})
+        likelihood = np.eye(len(objects))  # likelihood[true, observed]
+        for i, obj in enumerate(objects):
+            if obj in confusion:
+                targets, p = confusion[obj]
+                likelihood[i] = [p[list(targets).index(o)] if o in targets else 0.0 for o in objects]
+        best = likelihood.max(axis=0)
+        ratio = np.divide(likelihood, best, out=np.zeros_like(likelihood), where=best > 0).T  # [observed, true]
+        index = {o: i for i, o in enumerate(objects)}
+        return np.array([[ratio[index[a // 10], index[b // 10]] if a % 10 == b % 10 else 0.0
+                          for b in self.events] for a in self.events])
 
     # ------------------------------------------------------------------ running
     def update_events(self, events):
@@ -175,14 +205,16 @@ class Pool:
             self._observed[onsets] += 1
             if self._cap is not None:
                 np.minimum(self._observed, self._cap, out=self._observed)
-            if self._cap == 1:  # 0/1 counts: min(n, s) = n s, a single sparse product
-                matched = self._weighted_counts @ self._observed
+            observed = self._observed
+            if self._could_be is not None:
+                observed = (observed[:, None, :] * self._could_be[:, :, None]).max(axis=0)
+            if self._cap == 1:  # counts <= 1: min(n, s) = n s, a single sparse product
+                matched = self._weighted_counts @ observed
                 missing = self._weighted_totals[:, None] - matched
             else:
                 counts, weights = self._node_counts[:, :, None], self._event_weights[:, :, None]
-                observed = self._observed[None, :, :]
-                matched = (weights * np.minimum(counts, observed)).sum(axis=1)
-                missing = (weights * np.maximum(counts - observed, 0.0)).sum(axis=1)
+                matched = (weights * np.minimum(counts, observed[None, :, :])).sum(axis=1)
+                missing = (weights * np.maximum(counts - observed[None, :, :], 0.0)).sum(axis=1)
             score = matched - self.matching.missing_penalty * missing  # (nodes, batches)
             score[~self._not_start] = -np.inf
             best = np.maximum.reduceat(score, self.offsets[:-1], axis=0)

@@ -4,7 +4,7 @@ Every protocol returns a JSON-ready dict with at least n_tests, true_positive_ra
 false_positive_rate, undetected_rate, mean_edt, mean_cod, alpha, beta (metrics.evaluate).
 """
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -87,6 +87,10 @@ def _matching_doc(settings):
     return settings.matching.to_dict() if settings.matching is not None else {"mode": "exact"}
 
 
+def _all(train_by_action):
+    return [s for seqs in train_by_action.values() for s in seqs]
+
+
 @dataclass
 class MasterRun:
     """Graphs of the thesis protocol and the random streams the rest of the run draws from."""
@@ -100,43 +104,47 @@ class MasterRun:
     noise_rng: np.random.Generator
 
 
-def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=True, progress=None):
+def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=True, progress=None,
+                  validation_noise=None):
     """Graphs from ``n_train`` generated sequences per action, parameters trained if asked.
 
-    Training, test, validation, stream sequences and the test noise come from five
-    independent random streams of ``seed`` (numpy SeedSequence.spawn): training never sees
-    a test sequence.
+    Training, test, validation, stream sequences, the test noise and the validation noise
+    come from six independent random streams of ``seed`` (numpy SeedSequence.spawn):
+    training never sees a test sequence. ``validation_noise`` (a NoiseSettings) makes the
+    validation sequences noisy, so that alpha, beta and gamma are chosen for that perception.
     """
     if n_train < 1 or (settings.train_params and n_validation < 1):
         raise A2SNError("--train and --validation must be >= 1")
     objects, generators = load_master_sequences(path)
-    train_rng, test_rng, validation_rng, stream_rng, noise_rng = (
-        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(5))
+    train_rng, test_rng, validation_rng, stream_rng, noise_rng, validation_noise_rng = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(6))
     train_by_action = generate_sequences(generators, n_train, train_rng, hold_present)
     validation = None
     if settings.train_params:
-        generated = generate_sequences(generators, n_validation, validation_rng, hold_present)
-        validation = [s for seqs in generated.values() for s in seqs]
+        validation = _all(generate_sequences(generators, n_validation, validation_rng, hold_present))
+        if validation_noise is not None:
+            noise = validation_noise.build(objects, _all(train_by_action))
+            validation = noise.apply_all(validation, validation_noise_rng)
     graphs, params = fit(train_by_action, objects, settings, validation, progress)
     return MasterRun(objects, generators, train_by_action, graphs, params, test_rng, stream_rng, noise_rng)
 
 
-def _all(train_by_action):
-    return [s for seqs in train_by_action.values() for s in seqs]
-
-
 def master_protocol(path, n_train, n_tests, seed, settings, n_validation=100, hold_present=True,
-                    progress=None, noise=None):
+                    progress=None, noise=None, noisy_validation=False):
     """Thesis §15.2: graphs from ``n_train`` sequences per action, ``n_tests`` random tests
-    (with ``noise``, a NoiseSettings, applied to the tests only).
+    (with ``noise``, a NoiseSettings, applied to the tests and, with ``noisy_validation``,
+    to the validation sequences of --train-params; never to the training sequences).
 
-    With ``train_params`` the result also holds the figures of the thesis's alpha = 5,
-    beta = 10 with uniform weights on the same tests (key ``thesis_parameters``).
+    With ``train_params`` the result also holds the figures of the thesis's formalism, exact
+    states, alpha = 5, beta = 10 and uniform weights, on the same tests (``thesis_parameters``).
     """
     if n_tests < 1:
         raise A2SNError("--tests must be >= 1")
     noise = noise or NoiseSettings()
-    run = master_graphs(path, n_train, seed, settings, n_validation, hold_present, progress)
+    if noisy_validation and not settings.train_params:
+        raise A2SNError("--noisy-validation needs --train-params")
+    run = master_graphs(path, n_train, seed, settings, n_validation, hold_present, progress,
+                        noise if noisy_validation else None)
     tests = generate_tests(run.generators, n_tests, run.test_rng, hold_present)
     tests = noise.build(run.objects, _all(run.train_by_action)).apply_all(tests, run.noise_rng)
     actions = [g.action for g in run.graphs]
@@ -144,10 +152,12 @@ def master_protocol(path, n_train, n_tests, seed, settings, n_validation=100, ho
     result = _score(traces, decisions, tests, actions, settings)
     result.update(_parameters(run.params, settings))
     result.update(protocol="master-sequences", seed=seed, n_train=n_train, hold_present=hold_present,
-                  graph_nodes={g.action: g.n_nodes for g in run.graphs}, noise=noise.describe())
+                  graph_nodes={g.action: g.n_nodes for g in run.graphs}, noise=noise.describe(),
+                  noisy_validation=noisy_validation)
     if settings.train_params:
         plain = build_graphs(run.train_by_action, run.objects, 0.0)
-        traces, decisions = run_a2sn(plain, tests, THESIS_ALPHA, THESIS_BETA, settings)
+        exact = replace(settings, matching=None)
+        traces, decisions = run_a2sn(plain, tests, THESIS_ALPHA, THESIS_BETA, exact)
         result["thesis_parameters"] = dict(_score(traces, decisions, tests, actions, settings),
                                            alpha=THESIS_ALPHA, beta=THESIS_BETA, gamma=0.0)
     return result
