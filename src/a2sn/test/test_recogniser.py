@@ -69,3 +69,22 @@ def test_load_graphs_reports_a_malformed_decision_file(tmp_path, built):
 def test_load_graphs_needs_exactly_one_source():
     with pytest.raises(A2SNError, match="exactly one"):
         load_graphs()
+
+
+def test_recogniser_runs_nearest_matching_from_a_graph_directory(tmp_path, built):
+    """What the node does with a2sn build --matching nearest: decision.yaml carries the matching."""
+    from a2sn.decision import save_parameters
+    from a2sn.engine import NearestMatching
+    graphs, _ = built
+    for g in graphs:
+        g.export(str(tmp_path / ("%s.yaml" % g.action)))
+    save_parameters(str(tmp_path / "decision.yaml"), 0.5, 1.0, 0.9, 1.0, matching=NearestMatching().to_dict())
+    loaded, params = load_graphs(graphs_dir=str(tmp_path))
+    rec = Recogniser(loaded, EventExtractor(loaded[0].objects, labels={"nescafe": "coffee"}), **params)
+    assert rec.runner.pool.matching == NearestMatching()
+    states = []
+    for i, frame in enumerate(coffee_frames()):
+        rec.observe(i * 0.5, [Observation(l, p) for l, p in frame.items()])
+        if i % 2 == 1:
+            states.append(rec.tick())
+    assert {s.recognised for s in states if s.recognised} == {"coffee"}
