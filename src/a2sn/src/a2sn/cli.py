@@ -12,7 +12,7 @@ import numpy as np
 
 from . import benchmark, evaluation, plotting
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
-from .engine import NearestMatching, Pool
+from .engine import NearestMatching, Pool, matching_to_dict
 from .errors import A2SNError
 from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, THESIS_TABLE_15_1, Settings
 from .graph import load_graph_dir
@@ -149,9 +149,9 @@ def cmd_build(args):
     out = _makedirs(args.out)
     for g in graphs:
         g.export(os.path.join(out, "%s.yaml" % g.action))
-    matching = settings.matching.to_dict() if settings.matching is not None else {"mode": "exact"}
     save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
-                    settings.rate_hz, gamma=params["gamma"], trained=settings.train_params, matching=matching)
+                    settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
+                    matching=matching_to_dict(settings.matching))
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -235,8 +235,9 @@ def cmd_evaluate_streams(args):
     actions = [g.action for g in run.graphs]
     # A batch lives at most twice the longest training action: its wave has passed by then.
     max_age = 2 * max(s.duration for seqs in run.train_by_action.values() for s in seqs)
-    runner = BatchRunner(Pool(run.graphs, settings.decay, matching=settings.matching), settings.dt, run.params["alpha"], run.params["beta"],
-                         args.period, max_age, args.min_utility)
+    pool = Pool(run.graphs, settings.decay, matching=settings.matching)
+    runner = BatchRunner(pool, settings.dt, run.params["alpha"], run.params["beta"], args.period, max_age,
+                         args.min_utility)
     out = dict({k: run.params[k] for k in ("alpha", "beta", "gamma")}, period_s=args.period, max_age_s=max_age,
                min_utility=args.min_utility, seed=args.seed)
     rng, generators = run.stream_rng, run.generators

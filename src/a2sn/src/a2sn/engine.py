@@ -80,6 +80,11 @@ class NearestMatching:
         return doc
 
 
+def matching_to_dict(matching):
+    """decision.yaml's ``matching`` for None (exact) or a NearestMatching."""
+    return matching.to_dict() if matching is not None else {"mode": "exact"}
+
+
 def matching_from_dict(doc):
     """None (exact, the thesis) or a NearestMatching from decision.yaml's ``matching``."""
     if doc is None or doc == "exact" or (isinstance(doc, dict) and doc.get("mode") == "exact"):
@@ -129,13 +134,13 @@ class Pool:
         self.events = sorted(self._by_trigger)
         self.matching = matching
         if matching is not None:
-            self._compile_nearest(trig, val)
+            self._compile_nearest()
         self._lock = threading.Lock()
         self._active = ()
         self._values = None
         self.reset(n_batches)
 
-    def _compile_nearest(self, trig, val):
+    def _compile_nearest(self):
         """Dense node-state counts and per-graph event weights for NearestMatching."""
         column = {e: i for i, e in enumerate(self.events)}
         cap = None if self.matching.count_repeats else 1
@@ -143,7 +148,7 @@ class Pool:
         self._event_weights = np.zeros((self.n_nodes, len(self.events)))
         self._not_start = np.ones(self.n_nodes, dtype=bool)
         self._not_start[self.offsets[:-1]] = False
-        for graph_index, (off, g) in enumerate(zip(self.offsets, self.graphs)):
+        for off, g in zip(self.offsets, self.graphs):
             weight = {}
             for _, _, d in g.graph.edges(data=True):
                 weight[d["trigger"]] = max(weight.get(d["trigger"], 0.0), d["weight"])
@@ -152,7 +157,8 @@ class Pool:
                 self._event_weights[rows, column[e]] = w
             for n, state in g.graph.nodes(data="state"):
                 for e in set(state.events):
-                    self._node_counts[off + n, column[e]] = min(state.count(e), cap or state.count(e))
+                    count = state.count(e)
+                    self._node_counts[off + n, column[e]] = count if cap is None else min(count, cap)
         self._column = column
         self._cap = cap
         self._could_be = self._confusion_ratios() if self.matching.confusion else None

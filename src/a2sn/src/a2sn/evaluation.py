@@ -10,7 +10,7 @@ import numpy as np
 
 from .baseline import NaiveBayes
 from .decision import check_parameters, decide_trace
-from .engine import Pool, check_decay, check_rate
+from .engine import Pool, check_decay, check_rate, matching_to_dict
 from .errors import A2SNError
 from .metrics import evaluate_runs
 from .noise import NoiseSettings
@@ -77,14 +77,10 @@ def _score(traces, decisions, tests, actions, settings):
 def _parameters(params, settings):
     out = {"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
            "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
-           "matching": _matching_doc(settings)}
+           "matching": matching_to_dict(settings.matching)}
     if settings.train_params:
         out["training"] = {k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")}
     return out
-
-
-def _matching_doc(settings):
-    return settings.matching.to_dict() if settings.matching is not None else {"mode": "exact"}
 
 
 def _all(train_by_action):
@@ -232,7 +228,7 @@ def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     # Trained parameters differ per fold ("folds"); the top-level values are their medians.
     result.update({k: float(np.median([f[k] for f in folds])) for k in ("alpha", "beta", "gamma")},
                   decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params,
-                  matching=_matching_doc(settings))
+                  matching=matching_to_dict(settings.matching))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, all_actions, settings), name="naive Bayes")
     result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds, noise=noise.describe(), seed=seed)
     return result

@@ -71,7 +71,8 @@ class Recogniser:
         self.extractor = extractor
         self.dt = 1.0 / check_rate(rate_hz)
         period = batch_period_s if batch_period_s > 0 else float("inf")
-        self.runner = BatchRunner(Pool(graphs, decay, matching=matching), self.dt, alpha, beta, period, max_batch_age_s, min_utility)
+        pool = Pool(graphs, decay, matching=matching)
+        self.runner = BatchRunner(pool, self.dt, alpha, beta, period, max_batch_age_s, min_utility)
         self._lock = threading.Lock()
         self._events = []
         self._history = deque(maxlen=max(1, int(history_s / self.dt)))
