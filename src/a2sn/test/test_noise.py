@@ -70,7 +70,7 @@ def test_predicted_unknown_object_loses_the_event(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text("labels: [a, ghost]\nmatrix: [[0, 1], [0, 1]]\n")
     confusion = load_confusion(str(path), KitchenObjects(["a"]))
-    assert confusion[1][0].tolist() == [LOST, 1] or LOST in confusion[1][0].tolist()
+    assert confusion[1][0].tolist() == [LOST, 1] and confusion[1][1].tolist() == [1.0, 0.0]
     noisy = EventNoise(confusion=confusion).apply(sequence([11, 11]), np.random.default_rng(0))
     assert noisy.intervals == []
 
