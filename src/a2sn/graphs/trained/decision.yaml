@@ -4,3 +4,5 @@ decay: 0.9
 rate_hz: 1.0
 gamma: 6.0
 trained: true
+matching:
+  mode: exact
