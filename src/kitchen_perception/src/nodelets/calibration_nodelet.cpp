@@ -55,7 +55,7 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
   void callback(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     frame([&] {
-      const Cloud::Ptr cloud = boost::make_shared<Cloud>(cloudFromMsg(*msg));
+      const Cloud::Ptr cloud = std::make_shared<Cloud>(cloudFromMsg(*msg));
       const CalibrationConfig config = this->config();
       if (restart_.exchange(false))
       {
