@@ -13,6 +13,13 @@ namespace kitchen_perception
 {
 namespace
 {
+constexpr float kBottomBand = 0.01f;  ///< m, an object's lowest points: this far above its lowest one
+/// An occluder is this much closer (per metre of range: about three times the
+/// depth noise of two neighbouring points at 2.5 m).
+constexpr float kOccluderJump = 0.004f;
+/// m, an object's top: the median height of its points this far below its highest one
+constexpr float kTopBand = 0.015f;
+
 struct UnionFind
 {
   explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
@@ -345,14 +352,36 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     }
     return occluder > 0 && surface <= occluder / 10;
   };
+  // The circle through the top edges of two parts (rms = max if none fits).
+  const auto rimCircle = [&](int a, int b) {
+    if (parts[a].rim.empty() || parts[b].rim.empty())
+      return Circle();
+    std::vector<cv::Point2f> rim(parts[a].rim);
+    rim.insert(rim.end(), parts[b].rim.begin(), parts[b].rim.end());
+    Circle circle = fitCircle(rim);
+    if (circle.radius > params.part_max_rim_radius)
+      circle.rms = std::numeric_limits<float>::max();
+    return circle;
+  };
+  // Both parts' footprints centred inside one circle through their top edges.
+  const auto rimAround = [&](int a, int b) {
+    const Circle circle = rimCircle(a, b);
+    return circle.rms <= params.part_rim_residual && cv::norm(parts[a].centre - circle.center) < circle.radius &&
+           cv::norm(parts[b].centre - circle.center) < circle.radius;
+  };
   const auto same_object = [&](int a, int b) {
     const Part& pa = parts[a];
     const Part& pb = parts[b];
+    const auto it = boundaries.find(std::minmax(a, b));
     if (pa.surface != pb.surface || std::abs(pa.top - pb.top) > params.part_height_tolerance)
       return false;
-    const auto it = boundaries.find(std::minmax(a, b));
     if (it == boundaries.end())
     {
+      // A dark container's inside and outside may not touch in the image at
+      // all: missing returns (no depth) separate them. Their top edges still
+      // lie on one circle around both.
+      if (rimAround(a, b))
+        return true;
       // An occluder in front cuts an object sideways as seen from the camera
       // (more than 30 degrees off the viewing direction); seen from straight
       // above, any direction is sideways.
@@ -362,12 +391,9 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
       return sideways && occludedBetween(a, b) &&
              tables[pa.surface].seenBetween(pa.hull, pb.hull) <= params.part_max_seen_surface;
     }
-    if (it->second.jumps <= it->second.linked || pa.rim.empty() || pb.rim.empty())
+    if (it->second.jumps <= it->second.linked)
       return false;
-    std::vector<cv::Point2f> rim(pa.rim);
-    rim.insert(rim.end(), pb.rim.begin(), pb.rim.end());
-    const Circle circle = fitCircle(rim);
-    return circle.rms <= params.part_rim_residual && circle.radius <= params.part_max_rim_radius;
+    return rimCircle(a, b).rms <= params.part_rim_residual;
   };
   const auto absorb = [&](int a, int b) {
     merged_into[b] = a;
@@ -591,9 +617,32 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   if (params_.merge_parts)
     mergeParts(params_, cloud, surfaces, viewpoint, surface_of, on_surface_of, linked, segment_of, members);
 
+  // Whether an object's bottom is hidden behind a nearer occluder: the pixels
+  // next to its lowest points (in the image) show something closer to the
+  // camera, not the surface or a support it stands on.
+  const auto bottom_hidden = [&](int id, const std::vector<int>& indices, const Surface& surface, float bottom) {
+    int hidden = 0, seen = 0;
+    for (int i : indices)
+    {
+      if (surface.height(point(i)) > bottom + kBottomBand)
+        continue;
+      const int u = i % width, v = i / width;
+      const float r = (point(i) - viewpoint).norm();
+      const float jump = kOccluderJump * r;
+      for (int j : { u > 0 ? i - 1 : -1, u + 1 < width ? i + 1 : -1, v > 0 ? i - width : -1, v + 1 < height ? i + width : -1 })
+      {
+        if (j < 0 || segment_of[j] == id || !isFinite(cloud[j]))
+          continue;
+        ++((point(j) - viewpoint).norm() < r - jump ? hidden : seen);
+      }
+    }
+    return hidden > seen;
+  };
+
   std::vector<Object> objects;
-  for (std::vector<int>& indices : members)
+  for (int id = 0; id < static_cast<int>(members.size()); ++id)
   {
+    std::vector<int>& indices = members[id];
     const int count = static_cast<int>(indices.size());
     if (count < params_.min_points || count > params_.max_points)
       continue;
@@ -609,10 +658,27 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
     object.centroid = (sum / count).cast<float>();
     const Surface& surface = surfaces[object.surface_index];
     object.box = fitBox(cloud, indices, surface.normal());
+    {
+      // The highest point overshoots the top by the depth noise; the top face
+      // is where the points near the highest one are, on average.
+      std::vector<float> heights;
+      heights.reserve(indices.size());
+      for (int i : indices)
+        heights.push_back(surface.height(point(i)));
+      const float highest = *std::max_element(heights.begin(), heights.end());
+      const auto end = std::partition(heights.begin(), heights.end(), [&](float h) { return h >= highest - kTopBand; });
+      const auto middle = heights.begin() + (end - heights.begin()) / 2;
+      std::nth_element(heights.begin(), middle, end);
+      const float overshoot = highest - *middle;
+      object.box.center -= 0.5f * overshoot * surface.normal();
+      object.box.dimensions.z() -= overshoot;
+    }
     // The lowest band is cut off as surface: an object reaching down to it
-    // stands on the surface, so its box does too.
+    // stands on the surface, so its box does too. So does an object whose
+    // lower part an occluder in front hides: the box of its visible part alone
+    // would float above the surface.
     const float bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
-    if (bottom < 2.f * border)
+    if (bottom < 2.f * border || bottom_hidden(id, indices, surface, bottom))
     {
       object.box.center -= 0.5f * bottom * surface.normal();
       object.box.dimensions.z() += bottom;
