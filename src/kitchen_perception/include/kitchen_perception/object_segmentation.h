@@ -71,11 +71,17 @@ struct Object
 ///     the range-dependent `distance_tol`), then the edge pixels join the
 ///     nearest component;
 ///  5. parts of one object are merged (`merge_parts`): the inside and outside
-///     of a round container, cut apart by its rim (their top edges lie on one
-///     circle), and the pieces of an object cut in two by an occluder (same
-///     height, the occluder between them in the image, the surface between
-///     them unseen); see mergeParts in the source;
-///  6. segments of `min_points`..`max_points` points become objects.
+///     of a round container, cut apart by its rim or by missing returns (their
+///     top edges lie on one circle; pieces of half `min_points` count), and the
+///     pieces of an object cut in two by an occluder (same height, the occluder
+///     between them in the image, the surface between them unseen); see
+///     mergeParts in the source;
+///  6. segments of `min_points`..`max_points` points become objects. Boxes:
+///     z along the surface normal, the top at the median height of the points
+///     within 1.5 cm of the highest (the highest alone overshoots by the depth
+///     noise), the bottom on the surface when the object reaches down to it or
+///     when a nearer occluder hides its lower part (the pixels next to its
+///     lowest points are closer to the camera), else at its lowest point.
 class ObjectSegmentation
 {
 public:

@@ -245,11 +245,14 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     table.finish();
 
   const auto is_fragment = [&](int k) { return static_cast<int>(members[k].size()) < params.min_points; };
+  // A dark container (few returns) may fall apart into pieces smaller than an
+  // object; pieces of half that size may still join one by the rim rules.
+  const auto is_rim_piece = [&](int k) { return 2 * static_cast<int>(members[k].size()) >= params.min_points; };
   std::vector<Part> parts(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k)
   {
-    if (is_fragment(k))
-      continue;  // fragments only join a neighbour, below
+    if (!is_rim_piece(k))
+      continue;  // smaller fragments only join a neighbour, below
     Part& part = parts[k];
     std::vector<int> votes(surfaces.size(), 0);
     for (int i : members[k])
@@ -331,7 +334,9 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
 
   // Parts of one object reach the same height on the same surface, and
   // either touch across an occlusion with their top edges on one circle (a
-  // round container whose rim hides its inside) or lie apart, sideways as seen
+  // round container whose rim hides its inside), or have their top edges on
+  // one circle around both (a dark container, whose inside and outside missing
+  // returns may separate or join at a few pixels), or lie apart, sideways as seen
   // from the camera, with another segment between them in the image and the
   // surface between their footprints nowhere seen (an occluder cuts one object
   // in two). Neither holds for objects touching side by side (a crease between
@@ -372,6 +377,8 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
   const auto same_object = [&](int a, int b) {
     const Part& pa = parts[a];
     const Part& pb = parts[b];
+    if (is_fragment(a) || is_fragment(b))
+      return pa.surface == pb.surface && std::abs(pa.top - pb.top) <= params.part_height_tolerance && rimAround(a, b);
     const auto it = boundaries.find(std::minmax(a, b));
     if (pa.surface != pb.surface || std::abs(pa.top - pb.top) > params.part_height_tolerance)
       return false;
@@ -391,9 +398,11 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
       return sideways && occludedBetween(a, b) &&
              tables[pa.surface].seenBetween(pa.hull, pb.hull) <= params.part_max_seen_surface;
     }
-    if (it->second.jumps <= it->second.linked)
-      return false;
-    return rimCircle(a, b).rms <= params.part_rim_residual;
+    if (it->second.jumps > it->second.linked && rimCircle(a, b).rms <= params.part_rim_residual)
+      return true;
+    // As many creases as jumps (a container split across its handle or a
+    // dropout): still one object if one rim surrounds both parts.
+    return rimAround(a, b);
   };
   const auto absorb = [&](int a, int b) {
     merged_into[b] = a;
@@ -422,7 +431,7 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     changed = false;
     for (int a = 0; a < count; ++a)
       for (int b = a + 1; b < count; ++b)
-        if (merged_into[a] == a && merged_into[b] == b && !is_fragment(a) && !is_fragment(b) && same_object(a, b))
+        if (merged_into[a] == a && merged_into[b] == b && is_rim_piece(a) && is_rim_piece(b) && same_object(a, b))
         {
           absorb(a, b);
           changed = true;
