@@ -106,5 +106,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE KITCHEN_PERCEPTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
   find_package(rostest REQUIRED)
-  add_rostest(test/camera_bag.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  # Each camera of the static bag against its site reference cloud (about 40 s each).
+  foreach(camera cam1 cam2 cam3)
+    add_rostest(test/camera_bag.test ARGS camera:=${camera} DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  endforeach()
 endif()

@@ -95,6 +95,29 @@ TEST_F(ObjectSegmentationTest, SeparatesABoxStackedOnABox)
   EXPECT_NEAR(objectFor(1)->box.dimensions.z(), 0.1, 0.01);
 }
 
+// Behind a lower box, the tall box's lower part is hidden: its box still
+// stands on the table (and has its full height), not on its lowest visible point.
+TEST_F(ObjectSegmentationTest, CompletesABoxHiddenBehindAnOccluderDownToTheTable)
+{
+  scene_.boxes = { { { 0.1f, 0.05f, top_ + 0.125f }, { 0.08f, 0.08f, 0.25f }, 0.5f, 200, 40, 40 },
+                   { { -0.005f, -0.008f, top_ + 0.05f }, { 0.06f, 0.2f, 0.1f }, 0.5f, 40, 200, 40 } };
+  ASSERT_EQ(segment().size(), 2u);
+  const Object* tall = objectFor(0);
+  ASSERT_NE(tall, nullptr);
+  EXPECT_NEAR(tall->box.dimensions.z(), 0.25, 0.01);
+  EXPECT_NEAR(tall->box.center.z(), top_ + 0.125f, 0.005);
+}
+
+// The highest of many noisy points lies several sigma above the top face; the
+// box top is where the top face is.
+TEST_F(ObjectSegmentationTest, BoxTopIsNotRaisedByTheDepthNoise)
+{
+  scene_.boxes = { { { 0.f, 0.f, top_ + 0.1f }, { 0.12f, 0.1f, 0.2f }, 0.3f } };
+  ASSERT_EQ(segment().size(), 1u);
+  EXPECT_NEAR(result_.objects[0].box.dimensions.z(), 0.2, 0.003);
+  EXPECT_NEAR(result_.objects[0].box.center.z(), top_ + 0.1f, 0.002);
+}
+
 TEST_F(ObjectSegmentationTest, KeepsACylinderWhole)
 {
   scene_.cylinders = { { { 0.f, 0.f, top_ }, 0.06f, 0.15f } };
