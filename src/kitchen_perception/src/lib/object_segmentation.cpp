@@ -368,8 +368,13 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
       circle.rms = std::numeric_limits<float>::max();
     return circle;
   };
-  // Both parts' footprints centred inside one circle through their top edges.
+  // Both parts' footprints centred inside one circle through their top edges
+  // (only tried for footprints within 1 cm of each other: fits cost).
   const auto rimAround = [&](int a, int b) {
+    const cv::Rect2f ra = cv::boundingRect(parts[a].hull), rb = cv::boundingRect(parts[b].hull);
+    const float gap = 0.01f;
+    if ((cv::Rect2f(ra.x - gap, ra.y - gap, ra.width + 2 * gap, ra.height + 2 * gap) & rb).empty())
+      return false;
     const Circle circle = rimCircle(a, b);
     return circle.rms <= params.part_rim_residual && cv::norm(parts[a].centre - circle.center) < circle.radius &&
            cv::norm(parts[b].centre - circle.center) < circle.radius;
