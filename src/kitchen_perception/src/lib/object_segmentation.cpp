@@ -13,7 +13,7 @@ namespace kitchen_perception
 {
 namespace
 {
-constexpr float kBottomBand = 0.01f;  ///< m, an object's lowest points: this far above its lowest one
+constexpr float kBottomBand = 0.03f;  ///< m, an object's lower edge: points this far above its lowest one
 /// An occluder is this much closer (per metre of range: about three times the
 /// depth noise of two neighbouring points at 2.5 m).
 constexpr float kOccluderJump = 0.004f;
@@ -632,13 +632,15 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
     mergeParts(params_, cloud, surfaces, viewpoint, surface_of, on_surface_of, linked, segment_of, members);
 
   // Whether an object's bottom is hidden behind a nearer occluder: the pixels
-  // next to its lowest points (in the image) show something closer to the
-  // camera, not the surface or a support it stands on.
+  // below its lowest points (in the image; within kBottomBand of the lowest,
+  // as an occluder's top edge is rarely level) show something closer to the
+  // camera, not what lies behind the object or a support it stands on.
   const auto bottom_hidden = [&](int id, const std::vector<int>& indices, const Surface& surface, float bottom) {
     int hidden = 0, seen = 0;
     for (int i : indices)
     {
-      if (surface.height(point(i)) > bottom + kBottomBand)
+      const float height_i = surface.height(point(i));
+      if (height_i > bottom + kBottomBand)
         continue;
       const int u = i % width, v = i / width;
       const float r = (point(i) - viewpoint).norm();
@@ -647,7 +649,19 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
       {
         if (j < 0 || segment_of[j] == id || !isFinite(cloud[j]))
           continue;
-        ++((point(j) - viewpoint).norm() < r - jump ? hidden : seen);
+        // Only the neighbours below it (their ray at the same range passes
+        // lower), not those beside the object.
+        const float rj = (point(j) - viewpoint).norm();
+        const Eigen::Vector3f beyond = viewpoint + (point(j) - viewpoint) * (r / rj);
+        if (surface.height(beyond) > height_i - 0.3f * r / focal)
+          continue;
+        // Nearer: an occluder. Farther: what lies behind the object's bottom
+        // edge is seen. As far: another object it stands on, or its own
+        // flying and outlier pixels (no evidence either way).
+        if (rj < r - jump)
+          ++hidden;
+        else if (rj > r + jump || segment_of[j] >= 0)
+          ++seen;
       }
     }
     return hidden > seen;
