@@ -80,8 +80,8 @@ struct Object
 ///     z along the surface normal, the top at the median height of the points
 ///     within 1.5 cm of the highest (the highest alone overshoots by the depth
 ///     noise), the bottom on the surface when the object reaches down to it or
-///     when a nearer occluder hides its lower part (the pixels next to its
-///     lowest points are closer to the camera), else at its lowest point.
+///     when a nearer occluder hides its lower part (the pixels below its lower
+///     edge in the image are closer to the camera), else at its lowest point.
 class ObjectSegmentation
 {
 public:
