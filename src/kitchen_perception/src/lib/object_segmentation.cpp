@@ -14,7 +14,7 @@ namespace kitchen_perception
 namespace
 {
 constexpr float kBottomBand = 0.03f;  ///< m, an object's lower edge: points this far above its lowest one
-/// An occluder is this much closer (per metre of range: about three times the
+/// An occluder is this much closer (per metre of range: about twice the
 /// depth noise of two neighbouring points at 2.5 m).
 constexpr float kOccluderJump = 0.004f;
 /// m, an object's top: the median height of its points this far below its highest one
