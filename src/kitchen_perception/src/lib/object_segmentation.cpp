@@ -13,6 +13,13 @@ namespace kitchen_perception
 {
 namespace
 {
+constexpr float kBottomBand = 0.03f;  ///< m, an object's lower edge: points this far above its lowest one
+/// An occluder is this much closer (per metre of range: about twice the
+/// depth noise of two neighbouring points at 2.5 m).
+constexpr float kOccluderJump = 0.004f;
+/// m, an object's top: the median height of its points this far below its highest one
+constexpr float kTopBand = 0.015f;
+
 struct UnionFind
 {
   explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
@@ -238,11 +245,14 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     table.finish();
 
   const auto is_fragment = [&](int k) { return static_cast<int>(members[k].size()) < params.min_points; };
+  // A dark container (few returns) may fall apart into pieces smaller than an
+  // object; pieces of half that size may still join one by the rim rules.
+  const auto is_rim_piece = [&](int k) { return 2 * static_cast<int>(members[k].size()) >= params.min_points; };
   std::vector<Part> parts(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k)
   {
-    if (is_fragment(k))
-      continue;  // fragments only join a neighbour, below
+    if (!is_rim_piece(k))
+      continue;  // smaller fragments only join a neighbour, below
     Part& part = parts[k];
     std::vector<int> votes(surfaces.size(), 0);
     for (int i : members[k])
@@ -324,7 +334,9 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
 
   // Parts of one object reach the same height on the same surface, and
   // either touch across an occlusion with their top edges on one circle (a
-  // round container whose rim hides its inside) or lie apart, sideways as seen
+  // round container whose rim hides its inside), or have their top edges on
+  // one circle around both (a dark container, whose inside and outside missing
+  // returns may separate or join at a few pixels), or lie apart, sideways as seen
   // from the camera, with another segment between them in the image and the
   // surface between their footprints nowhere seen (an occluder cuts one object
   // in two). Neither holds for objects touching side by side (a crease between
@@ -345,14 +357,43 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     }
     return occluder > 0 && surface <= occluder / 10;
   };
+  // The circle through the top edges of two parts (rms = max if none fits).
+  const auto rimCircle = [&](int a, int b) {
+    if (parts[a].rim.empty() || parts[b].rim.empty())
+      return Circle();
+    std::vector<cv::Point2f> rim(parts[a].rim);
+    rim.insert(rim.end(), parts[b].rim.begin(), parts[b].rim.end());
+    Circle circle = fitCircle(rim);
+    if (circle.radius > params.part_max_rim_radius)
+      circle.rms = std::numeric_limits<float>::max();
+    return circle;
+  };
+  // Both parts' footprints centred inside one circle through their top edges
+  // (only tried for footprints within 1 cm of each other: fits cost).
+  const auto rimAround = [&](int a, int b) {
+    const cv::Rect2f ra = cv::boundingRect(parts[a].hull), rb = cv::boundingRect(parts[b].hull);
+    const float gap = 0.01f;
+    if ((cv::Rect2f(ra.x - gap, ra.y - gap, ra.width + 2 * gap, ra.height + 2 * gap) & rb).empty())
+      return false;
+    const Circle circle = rimCircle(a, b);
+    return circle.rms <= params.part_rim_residual && cv::norm(parts[a].centre - circle.center) < circle.radius &&
+           cv::norm(parts[b].centre - circle.center) < circle.radius;
+  };
   const auto same_object = [&](int a, int b) {
     const Part& pa = parts[a];
     const Part& pb = parts[b];
+    if (is_fragment(a) || is_fragment(b))
+      return pa.surface == pb.surface && std::abs(pa.top - pb.top) <= params.part_height_tolerance && rimAround(a, b);
+    const auto it = boundaries.find(std::minmax(a, b));
     if (pa.surface != pb.surface || std::abs(pa.top - pb.top) > params.part_height_tolerance)
       return false;
-    const auto it = boundaries.find(std::minmax(a, b));
     if (it == boundaries.end())
     {
+      // A dark container's inside and outside may not touch in the image at
+      // all: missing returns (no depth) separate them. Their top edges still
+      // lie on one circle around both.
+      if (rimAround(a, b))
+        return true;
       // An occluder in front cuts an object sideways as seen from the camera
       // (more than 30 degrees off the viewing direction); seen from straight
       // above, any direction is sideways.
@@ -362,12 +403,11 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
       return sideways && occludedBetween(a, b) &&
              tables[pa.surface].seenBetween(pa.hull, pb.hull) <= params.part_max_seen_surface;
     }
-    if (it->second.jumps <= it->second.linked || pa.rim.empty() || pb.rim.empty())
-      return false;
-    std::vector<cv::Point2f> rim(pa.rim);
-    rim.insert(rim.end(), pb.rim.begin(), pb.rim.end());
-    const Circle circle = fitCircle(rim);
-    return circle.rms <= params.part_rim_residual && circle.radius <= params.part_max_rim_radius;
+    if (it->second.jumps > it->second.linked && rimCircle(a, b).rms <= params.part_rim_residual)
+      return true;
+    // As many creases as jumps (a container split across its handle or a
+    // dropout): still one object if one rim surrounds both parts.
+    return rimAround(a, b);
   };
   const auto absorb = [&](int a, int b) {
     merged_into[b] = a;
@@ -396,7 +436,7 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
     changed = false;
     for (int a = 0; a < count; ++a)
       for (int b = a + 1; b < count; ++b)
-        if (merged_into[a] == a && merged_into[b] == b && !is_fragment(a) && !is_fragment(b) && same_object(a, b))
+        if (merged_into[a] == a && merged_into[b] == b && is_rim_piece(a) && is_rim_piece(b) && same_object(a, b))
         {
           absorb(a, b);
           changed = true;
@@ -591,9 +631,46 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   if (params_.merge_parts)
     mergeParts(params_, cloud, surfaces, viewpoint, surface_of, on_surface_of, linked, segment_of, members);
 
+  // Whether an object's bottom is hidden behind a nearer occluder: the pixels
+  // below its lowest points (in the image; within kBottomBand of the lowest,
+  // as an occluder's top edge is rarely level) show something closer to the
+  // camera, not what lies behind the object or a support it stands on.
+  const auto bottom_hidden = [&](int id, const std::vector<int>& indices, const Surface& surface, float bottom) {
+    int hidden = 0, seen = 0;
+    for (int i : indices)
+    {
+      const float height_i = surface.height(point(i));
+      if (height_i > bottom + kBottomBand)
+        continue;
+      const int u = i % width, v = i / width;
+      const float r = (point(i) - viewpoint).norm();
+      const float jump = kOccluderJump * r;
+      for (int j : { u > 0 ? i - 1 : -1, u + 1 < width ? i + 1 : -1, v > 0 ? i - width : -1, v + 1 < height ? i + width : -1 })
+      {
+        if (j < 0 || segment_of[j] == id || !isFinite(cloud[j]))
+          continue;
+        // Only the neighbours below it (their ray at the same range passes
+        // lower), not those beside the object.
+        const float rj = (point(j) - viewpoint).norm();
+        const Eigen::Vector3f beyond = viewpoint + (point(j) - viewpoint) * (r / rj);
+        if (surface.height(beyond) > height_i - 0.3f * r / focal)
+          continue;
+        // Nearer: an occluder. Farther: what lies behind the object's bottom
+        // edge is seen. As far: another object it stands on, or its own
+        // flying and outlier pixels (no evidence either way).
+        if (rj < r - jump)
+          ++hidden;
+        else if (rj > r + jump || segment_of[j] >= 0)
+          ++seen;
+      }
+    }
+    return hidden > seen;
+  };
+
   std::vector<Object> objects;
-  for (std::vector<int>& indices : members)
+  for (int id = 0; id < static_cast<int>(members.size()); ++id)
   {
+    std::vector<int>& indices = members[id];
     const int count = static_cast<int>(indices.size());
     if (count < params_.min_points || count > params_.max_points)
       continue;
@@ -609,10 +686,27 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
     object.centroid = (sum / count).cast<float>();
     const Surface& surface = surfaces[object.surface_index];
     object.box = fitBox(cloud, indices, surface.normal());
+    {
+      // The highest point overshoots the top by the depth noise; the top face
+      // is where the points near the highest one are, on average.
+      std::vector<float> heights;
+      heights.reserve(indices.size());
+      for (int i : indices)
+        heights.push_back(surface.height(point(i)));
+      const float highest = *std::max_element(heights.begin(), heights.end());
+      const auto end = std::partition(heights.begin(), heights.end(), [&](float h) { return h >= highest - kTopBand; });
+      const auto middle = heights.begin() + (end - heights.begin()) / 2;
+      std::nth_element(heights.begin(), middle, end);
+      const float overshoot = highest - *middle;
+      object.box.center -= 0.5f * overshoot * surface.normal();
+      object.box.dimensions.z() -= overshoot;
+    }
     // The lowest band is cut off as surface: an object reaching down to it
-    // stands on the surface, so its box does too.
+    // stands on the surface, so its box does too. So does an object whose
+    // lower part an occluder in front hides: the box of its visible part alone
+    // would float above the surface.
     const float bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
-    if (bottom < 2.f * border)
+    if (bottom < 2.f * border || bottom_hidden(id, indices, surface, bottom))
     {
       object.box.center -= 0.5f * bottom * surface.normal();
       object.box.dimensions.z() += bottom;
