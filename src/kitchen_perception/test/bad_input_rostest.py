@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Bad input through one camera's pipeline (camera.launch): each bad cloud on ~input must be
-dropped with a /diagnostics warning naming the problem where there is one, the manager must
-stay up, and the next good cloud must come out of object segmentation as usual."""
+dropped by the calibration stage with its /diagnostics status naming the problem (stamps that
+go back or repeat are no error), the manager must stay up, and the next good cloud must come
+out of object segmentation as usual."""
 import sys
 import time
 import unittest
@@ -9,7 +10,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticArray
 from kitchen_msgs.msg import ObjectArray
 from sensor_msgs.msg import PointCloud2, PointField
 
@@ -45,6 +46,12 @@ def cloud(points, stamp, fields=XYZRGB, frame=FRAME, organized=True):
     return msg
 
 
+def now():
+    """The current time in whole microseconds: PCL stamps keep no more, so outputs carry this."""
+    t = rospy.Time.now()
+    return rospy.Time(t.secs, t.nsecs // 1000 * 1000)
+
+
 def corrupt(msg):
     msg.data = msg.data[:len(msg.data) // 2]
     return msg
@@ -57,8 +64,9 @@ class BadInput(unittest.TestCase):
         cls.outputs, cls.warnings = [], []
         rospy.Subscriber('/%s/object_segmentation/objects' % CAMERA, ObjectArray,
                          lambda msg: cls.outputs.append(msg.header.stamp))
+        # The calibration stage's status names its last dropped frame (and WARNs in the second it happens).
         rospy.Subscriber('/diagnostics', DiagnosticArray, lambda msg: cls.warnings.extend(
-            s.message for s in msg.status if 'calibration' in s.name and s.level == DiagnosticStatus.WARN))
+            v.value for s in msg.status if 'calibration' in s.name for v in s.values if v.key == 'last dropped frame'))
         cls.pub = rospy.Publisher('/%s/sd/points' % CAMERA, PointCloud2, queue_size=1, latch=False)
         deadline = time.time() + 30
         while cls.pub.get_num_connections() == 0 and time.time() < deadline:
@@ -68,7 +76,7 @@ class BadInput(unittest.TestCase):
         cls.send_good(cls)  # the pipeline is up (and ICP/tf settled) before the first bad frame
 
     def send_good(self):
-        stamp = rospy.Time.now()
+        stamp = now()
         self.pub.publish(cloud(self.points, stamp))
         deadline = time.time() + 10
         while stamp not in self.outputs and time.time() < deadline:
@@ -89,25 +97,25 @@ class BadInput(unittest.TestCase):
         self.assertTrue(self.send_good(), 'the good frame after the bad one was not processed')
 
     def test_empty_cloud(self):
-        self.check(cloud(np.zeros((0, 0, 4), np.float32), rospy.Time.now()), 'empty')
+        self.check(cloud(np.zeros((0, 0, 4), np.float32), now()), 'empty')
 
     def test_all_nan_cloud(self):
-        self.check(cloud(np.full((HEIGHT, WIDTH, 4), np.nan, np.float32), rospy.Time.now()), 'NaN')
+        self.check(cloud(np.full((HEIGHT, WIDTH, 4), np.nan, np.float32), now()), 'NaN')
 
     def test_unorganized_cloud(self):
-        self.check(cloud(self.points, rospy.Time.now(), organized=False), 'organized')
+        self.check(cloud(self.points, now(), organized=False), 'organized')
 
     def test_cloud_without_rgb(self):
-        self.check(cloud(self.points, rospy.Time.now(), fields=XYZ), 'rgb')
+        self.check(cloud(self.points, now(), fields=XYZ), 'rgb')
 
     def test_ten_times_oversized_cloud(self):
-        self.check(cloud(scene_points(512 * 10, 424), rospy.Time.now()), 'larger than the limit')
+        self.check(cloud(scene_points(512 * 10, 424), now()), 'larger than the limit')
 
     def test_frame_without_a_transform(self):
-        self.check(cloud(self.points, rospy.Time.now(), frame='nowhere_frame'), 'nowhere_frame')
+        self.check(cloud(self.points, now(), frame='nowhere_frame'), 'nowhere_frame')
 
     def test_corrupt_cloud_data_shorter_than_its_size(self):
-        self.check(corrupt(cloud(self.points, rospy.Time.now())), 'corrupt')
+        self.check(corrupt(cloud(self.points, now())), 'corrupt')
 
     def test_stamp_going_backwards(self):
         self.check(cloud(self.points, self.last_good - rospy.Duration(5.0)))

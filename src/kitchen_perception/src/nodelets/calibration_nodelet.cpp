@@ -65,9 +65,11 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
         registrar_.setParams(registrar_params);
         initialised_ = false;
       }
-      if (!initialised_)
+      if (!initialised_ || msg->header.frame_id != camera_frame_)
       {
+        // A cloud in another frame is never registered with this camera's pose.
         registrar_.setInitialTransform(nominalPose(msg->header.frame_id));
+        camera_frame_ = msg->header.frame_id;
         initialised_ = true;
       }
       const Eigen::Isometry3f world_from_camera = registrar_.registerCloud(*cloud);
@@ -112,7 +114,7 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
     broadcaster_.sendTransform(t);
   }
 
-  std::string world_frame_, registered_frame_;
+  std::string world_frame_, registered_frame_, camera_frame_;
   bool publish_tf_ = true;
   std::vector<double> initial_pose_;
   Registrar registrar_;

@@ -128,6 +128,9 @@ Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
   if (points > kMaxCloudPoints)
     throw InputError("cloud of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) +
                      " points is larger than the limit of " + std::to_string(kMaxCloudPoints));
+  if (points > 0 && msg.height <= 1)
+    throw InputError("needs an organized cloud (height > 1), got " + std::to_string(msg.width) + "x" +
+                     std::to_string(msg.height) + ": the segmentation works on the pixel grid");
   if (msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||
       msg.data.size() != static_cast<std::size_t>(msg.row_step) * msg.height)
     throw InputError("corrupt cloud: " + std::to_string(msg.data.size()) + " bytes of data for " + std::to_string(msg.width) +

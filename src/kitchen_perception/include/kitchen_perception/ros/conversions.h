@@ -35,7 +35,7 @@ visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const
                                            const std::string& ns, float r, float g, float b);
 
 /// A camera cloud message as the pipeline needs it, converted; throws InputError naming
-/// what is wrong first: data length not matching width x height (row_step, point_step),
+/// what is wrong first: not organized, data length not matching width x height (row_step, point_step),
 /// float32 x, y, z and an rgb/rgba field missing or outside the point, too many points.
 Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg);
 

@@ -167,6 +167,7 @@ private:
     reported_dropped_ = dropped_;
     status.add("frames", frames_);
     status.add("dropped frames", dropped_);
+    status.add("last dropped frame", last_error_.empty() ? "none" : last_error_);
     status.add("mean time per frame [ms] (last 100)", mean);
     status.add("p95 time per frame [ms] (last 100)", p95);
   }
