@@ -10,13 +10,17 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   kitchen_msgs
+  kitchen_perception
+  kitchen_rgbd
   message_filters
   nodelet
   pcl_conversions
   pluginlib
+  rosbag
   roscpp
   roslib
   sensor_msgs
+  tf2_msgs
   tf2_ros
 )
 find_package(Eigen3 REQUIRED)
@@ -43,12 +47,16 @@ add_library(${PROJECT_NAME}
   src/lib/features.cpp
   src/lib/object_view.cpp
   src/lib/recogniser.cpp
+  src/lib/segment_labelling.cpp
   src/lib/temporal_smoothing.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
-# Command-line tools (no ROS master needed).
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp)
+# Command-line tools (no ROS master needed). The bag reader runs
+# kitchen_perception's segmentation on kitchen_sim bags (rosbag API, no roscore).
+add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp src/tools/bag_segments.cpp)
+target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
 foreach(tool train_recogniser evaluate_recognition bench_recognition)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})

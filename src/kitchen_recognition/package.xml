@@ -18,17 +18,22 @@
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>kitchen_msgs</depend>
+  <depend>kitchen_perception</depend>
+  <depend>kitchen_rgbd</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
   <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pcl_conversions</depend>
   <depend>pluginlib</depend>
+  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
 
+  <exec_depend>kitchen_bringup</exec_depend>
   <exec_depend>kitchen_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

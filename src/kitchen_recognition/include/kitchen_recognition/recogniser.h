@@ -17,6 +17,10 @@ namespace kitchen_recognition
 {
 /// Label of an object no class is confident enough for.
 extern const char* const kUnknownLabel;
+/// The reject class of a model trained with non-object segments (arm, hand,
+/// an object merged with the hand that carries it): a segment it wins is
+/// reported as kUnknownLabel.
+extern const char* const kBackgroundLabel;
 
 /// The shape categories of stage one, in the order of shape probabilities.
 constexpr std::array<Shape, 2> kShapes = { Shape::kBox, Shape::kCylinder };
@@ -31,7 +35,7 @@ inline Shape likelierShape(const std::array<float, 2>& shape_probabilities)
 struct Recognition
 {
   std::string label;                        ///< a class name, or kUnknownLabel
-  float label_confidence = 0.f;             ///< probability of the best class
+  float label_confidence = 0.f;             ///< probability of the best class (of kBackgroundLabel when it won)
   Shape shape = Shape::kUnknown;            ///< shape group of the best class
   float shape_confidence = 0.f;             ///< stage-one probability of that shape
   std::vector<float> probabilities;         ///< per Recogniser::labels()
@@ -73,7 +77,10 @@ public:
   static std::vector<std::string> methods() { return { "thesis", "improved" }; }
 
   /// Trains every stage. Every label needs one shape and two or more
-  /// samples. Throws std::invalid_argument.
+  /// samples; kBackgroundLabel samples (shape kUnknown) train a reject class,
+  /// only with soft gating: the shape stage ignores them and the colour and
+  /// size model scores them against the objects, unweighted by shape.
+  /// Throws std::invalid_argument.
   void train(const std::vector<LabelledView>& objects);
 
   /// Throws ModelError when not trained or loaded.
@@ -94,6 +101,9 @@ public:
 
   const std::string& method() const { return method_; }
   const std::vector<std::string>& labels() const { return labels_; }
+  /// labels() without kBackgroundLabel: the objects it can name.
+  std::vector<std::string> objectLabels() const;
+  bool hasRejectClass() const;
   Shape shapeOf(const std::string& label) const;
   const ObjectViewParams& viewParams() const { return view_params_; }
   float unknownThreshold() const { return unknown_threshold_; }

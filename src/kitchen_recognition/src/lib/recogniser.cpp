@@ -7,6 +7,7 @@
 namespace kitchen_recognition
 {
 const char* const kUnknownLabel = "unknown";
+const char* const kBackgroundLabel = "background";
 
 namespace
 {
@@ -66,12 +67,37 @@ Shape Recogniser::shapeOf(const std::string& label) const
   return it == labels_.end() ? Shape::kUnknown : label_shapes_[it - labels_.begin()];
 }
 
+std::vector<std::string> Recogniser::objectLabels() const
+{
+  std::vector<std::string> names;
+  for (const auto& l : labels_)
+    if (l != kBackgroundLabel)
+      names.push_back(l);
+  return names;
+}
+
+bool Recogniser::hasRejectClass() const
+{
+  return std::find(labels_.begin(), labels_.end(), kBackgroundLabel) != labels_.end();
+}
+
 void Recogniser::train(const std::vector<LabelledView>& objects)
 {
   labels_.clear();
   label_shapes_.clear();
   for (const auto& o : objects)
   {
+    if (o.label == kBackgroundLabel)
+    {
+      if (!soft_gating_)
+        throw std::invalid_argument("a reject class ('" + o.label + "' samples) needs a method with soft gating");
+      if (std::find(labels_.begin(), labels_.end(), o.label) == labels_.end())
+      {
+        labels_.push_back(o.label);
+        label_shapes_.push_back(Shape::kUnknown);
+      }
+      continue;
+    }
     if (o.shape != Shape::kBox && o.shape != Shape::kCylinder)
       throw std::invalid_argument("training object '" + o.label + "' needs the shape box or cylinder");
     const Shape known = shapeOf(o.label);
@@ -88,8 +114,10 @@ void Recogniser::train(const std::vector<LabelledView>& objects)
   std::vector<int> shape_labels;
   for (const auto& o : objects)
   {
-    shape_samples.push_back(shape_features_.compute(o.view));
     colour_samples.push_back(colour_features_.compute(o.view));
+    if (o.label == kBackgroundLabel)
+      continue;  // no shape: the shape stage learns boxes and cylinders only
+    shape_samples.push_back(shape_features_.compute(o.view));
     shape_labels.push_back(shapeIndex(o.shape));
   }
   shape_classifier_ = std::make_unique<SvmClassifier>();
@@ -159,7 +187,11 @@ Recognition Recogniser::recognise(const ObjectView& view) const
     for (std::size_t k = 0; k < members.size(); ++k)
     {
       const std::size_t l = members[k];
-      probabilities[l] = conditional[k] * (soft_gating_ ? shape_probabilities[shapeIndex(label_shapes_[l])] : 1.f);
+      // The reject class has no shape: its colour and size score stands alone.
+      const float shape_weight = !soft_gating_ || label_shapes_[l] == Shape::kUnknown ?
+                                     1.f :
+                                     shape_probabilities[shapeIndex(label_shapes_[l])];
+      probabilities[l] = conditional[k] * shape_weight;
       total += probabilities[l];
     }
   }
@@ -186,7 +218,7 @@ Recognition Recogniser::decide(const std::vector<float>& probabilities,
   r.shape_probabilities = shape_probabilities;
   const std::size_t best = std::max_element(probabilities.begin(), probabilities.end()) - probabilities.begin();
   r.label_confidence = probabilities[best];
-  if (r.label_confidence >= unknown_threshold_)
+  if (r.label_confidence >= unknown_threshold_ && labels_[best] != kBackgroundLabel)
   {
     r.label = labels_[best];
     r.shape = label_shapes_[best];
@@ -266,11 +298,11 @@ Recogniser Recogniser::load(const std::string& dir)
   fs["shapes"] >> shapes;
   if (r.labels_.size() < 2 || shapes.size() != r.labels_.size())
     throw ModelError(manifest + ": needs two or more labels, each with a shape");
-  for (const auto& s : shapes)
+  for (std::size_t i = 0; i < shapes.size(); ++i)
   {
-    r.label_shapes_.push_back(shapeFromName(s));
-    if (r.label_shapes_.back() == Shape::kUnknown)
-      throw ModelError(manifest + ": unknown shape '" + s + "' (known: box, cylinder)");
+    r.label_shapes_.push_back(shapeFromName(shapes[i]));
+    if (r.label_shapes_.back() == Shape::kUnknown && (r.labels_[i] != kBackgroundLabel || !r.soft_gating_))
+      throw ModelError(manifest + ": unknown shape '" + shapes[i] + "' (known: box, cylinder)");
   }
   try
   {

@@ -1,8 +1,12 @@
 // evaluate_recognition: confusion matrix (thesis Fig 14.1), per-class and
 // mean per-class accuracy and time per object of a trained model on a
-// held-out make_recognition_dataset directory; or, with --mosd, the shape
+// held-out make_recognition_dataset directory; with --bag, on
+// kitchen_perception's segments of kitchen_sim bags labelled from the
+// ground truth (also counting the non-objects given an object's name, and
+// timing segmentation + recognition per frame); or, with --mosd, the shape
 // stage alone on the real mOSD tabletop scenes (learn0-32 boxes, 33-44
 // cylinders).
+#include "bag_segments.h"
 #include "tool_common.h"
 
 #include "kitchen_recognition/dataset.h"
@@ -20,15 +24,23 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 using namespace kitchen_recognition;
 
 namespace
 {
 const char* const kUsage =
-    "--models MODEL_DIR --json OUT (--dataset DIR | --mosd DIR) [--png OUT.png] [--min-visibility F]\n"
-    "  [--unknown-threshold T] [--temporal W] [--errors OUT.csv]\n"
+    "--models MODEL_DIR --json OUT (--dataset DIR | --bag FILE... | --mosd DIR) [--png OUT.png]\n"
+    "  [--min-visibility F] [--unknown-threshold T] [--temporal W] [--errors OUT.csv]\n"
+    "  [--perception-params YAML] [--reference-dir DIR|none] [--min-fraction F]\n"
     "  --dataset DIR          held-out views of make_recognition_dataset\n"
+    "  --bag FILE...          kitchen_sim bags: kitchen_perception's segments, labelled from the ground truth;\n"
+    "                         segments in no object's box are non-objects (arm, hand), counted apart\n"
+    "  --perception-params Y  kitchen_perception stage parameters (default its config/default.yaml)\n"
+    "  --reference-dir DIR    <camera>.pcd ICP reference clouds (default kitchen_bringup's config/ground_truth;\n"
+    "                         none = the bag's tf)\n"
+    "  --min-fraction F       a segment is an object when this fraction of it lies in the object's box (0.5)\n"
     "  --mosd DIR             real mOSD learn scenes: evaluates the shape stage only\n"
     "  --min-visibility F     skip objects less visible than this fraction (default 0.5)\n"
     "  --unknown-threshold T  override the model's threshold\n"
@@ -67,7 +79,8 @@ void printMatrix(const std::string& title, const ConfusionMatrix& m)
   std::cout << title << "\n" << m.table() << "per-class accuracy:";
   const std::vector<double> accuracy = m.perClassAccuracy();
   for (std::size_t c = 0; c < accuracy.size(); ++c)
-    std::cout << " " << m.classes()[c] << " " << cv::format("%.3f", accuracy[c]);
+    if (m.total(int(c)) > 0)
+      std::cout << " " << m.classes()[c] << " " << cv::format("%.3f", accuracy[c]);
   std::cout << "\nmean per-class accuracy: " << cv::format("%.4f", m.meanClassAccuracy()) << "\n";
 }
 
@@ -83,7 +96,7 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
 {
   const float min_visibility = float(options.number("min-visibility", 0.5));
   const std::vector<DatasetView> views = readDataset(options.get("dataset"));
-  ConfusionMatrix matrix(recogniser.labels()), smoothed_matrix(recogniser.labels());
+  ConfusionMatrix matrix(recogniser.objectLabels()), smoothed_matrix(recogniser.objectLabels());
   ConfusionMatrix shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) });
   std::ofstream errors;
   if (options.has("errors"))
@@ -175,6 +188,274 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
   return 0;
 }
 
+tools::BagSegmentsOptions bagOptions(const tools::Options& options)
+{
+  tools::BagSegmentsOptions b;
+  b.perception_params = options.get("perception-params", "");
+  b.reference_dir = options.get("reference-dir", "");
+  b.labelling.min_fraction = float(options.number("min-fraction", b.labelling.min_fraction));
+  return b;
+}
+
+/// Mean of the per-class accuracies of the classes with samples, leaving out `except`.
+double meanWithout(const ConfusionMatrix& m, const std::string& except)
+{
+  const std::vector<double> accuracy = m.perClassAccuracy();
+  double sum = 0;
+  int n = 0;
+  for (std::size_t c = 0; c < accuracy.size(); ++c)
+    if (m.total(int(c)) > 0 && m.classes()[c] != except)
+    {
+      sum += accuracy[c];
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
+double lowestClass(const ConfusionMatrix& m)
+{
+  const std::vector<double> accuracy = m.perClassAccuracy();
+  double lowest = 1.0;
+  for (std::size_t c = 0; c < accuracy.size(); ++c)
+    if (m.total(int(c)) > 0)
+      lowest = std::min(lowest, accuracy[c]);
+  return lowest;
+}
+
+/// Predictions for the segments that are no object (arm, hand, fragments of the room).
+struct NonObjects
+{
+  int segments = 0;
+  std::map<std::string, int> labelled;  // predicted label -> count (kUnknownLabel included)
+  void add(const std::string& predicted) { ++segments, ++labelled[predicted]; }
+  int falseLabels() const
+  {
+    int n = 0;
+    for (const auto& [label, count] : labelled)
+      if (label != kUnknownLabel)
+        n += count;
+    return n;
+  }
+  void print(const std::string& title) const
+  {
+    std::cout << title << segments << " segments, " << falseLabels() << " given an object's name:";
+    for (const auto& [label, count] : labelled)
+      std::cout << " " << label << " " << count;
+    std::cout << "\n";
+  }
+  void write(cv::FileStorage& fs) const
+  {
+    fs << "segments" << segments << "false_labels" << falseLabels() << "false_label_rate"
+       << (segments ? double(falseLabels()) / segments : 0.0) << "labelled_as" << "{";
+    for (const auto& [label, count] : labelled)
+      fs << label << count;
+    fs << "}";
+  }
+};
+
+/// One segment's raw result, for the threshold sweep.
+struct Scored
+{
+  std::string truth, best;
+  float confidence;
+};
+
+int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
+{
+  const std::vector<std::string> bags = options.list("bag");
+  const tools::BagSegmentsOptions bag_options = bagOptions(options);
+  const std::vector<std::string> object_labels = recogniser.objectLabels();
+  const std::set<std::string> classes(object_labels.begin(), object_labels.end());
+  ConfusionMatrix matrix(recogniser.objectLabels()), smoothed_matrix(recogniser.objectLabels());
+  ConfusionMatrix shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) });
+  NonObjects non_objects, smoothed_non_objects;
+  std::map<std::string, int> non_object_overlap;  // falsely named non-objects whose name is the object they touch
+  std::vector<Scored> scored;
+  std::ofstream errors;
+  if (options.has("errors"))
+  {
+    errors.open(options.get("errors"));
+    errors << "bag,camera,time,truth,overlap,fraction,points,predicted,label_confidence,p_box,p_cylinder\n";
+  }
+  const bool temporal = options.has("temporal");
+  TemporalSmoothingParams smoothing;
+  smoothing.weight = float(options.number("temporal", 0.5));
+  std::map<std::string, TemporalSmoother> smoothers;  // per camera of the current bag
+  std::vector<double> object_ms, recognition_ms, segmentation_ms, frame_ms, steady_frame_ms, decode_ms;
+  std::size_t segments = 0, other_labels = 0, frames = 0;
+
+  for (const std::string& bag : bags)
+  {
+    smoothers.clear();
+    tools::forEachCameraFrame(bag, bag_options, [&](const tools::CameraFrame& frame) {
+      ++frames;
+      const double frame_start = tools::cpuMs();
+      std::vector<Eigen::Vector3f> centroids;
+      std::vector<Recognition> results;
+      std::vector<std::string> truths;
+      for (const tools::Segment& segment : frame.segments)
+      {
+        ++segments;
+        const double start = tools::cpuMs();
+        Recognition r;
+        Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+        try
+        {
+          const ObjectView view(*frame.cloud, segment.indices, frame.up, frame.viewpoint, recogniser.viewParams());
+          r = recogniser.recognise(view);
+          centroid = view.centroid();
+        }
+        catch (const InputError&)
+        {
+          r.label = kUnknownLabel;  // as the nodelet: published as unknown
+          r.probabilities.assign(recogniser.labels().size(), 0.f);
+        }
+        object_ms.push_back(tools::cpuMs() - start);
+        const std::string& truth = segment.truth.label;
+        if (truth != kBackgroundLabel && !classes.count(truth))
+        {
+          ++other_labels;  // an object the model does not know
+          continue;
+        }
+        const auto best = std::max_element(r.probabilities.begin(), r.probabilities.end());
+        scored.push_back({ truth, recogniser.labels()[std::size_t(best - r.probabilities.begin())], *best });
+        if (truth == kBackgroundLabel)
+        {
+          non_objects.add(r.label);
+          if (r.label != kUnknownLabel && r.label == segment.truth.overlap)
+            ++non_object_overlap[r.label];
+        }
+        else
+        {
+          matrix.add(truth, r.label);
+          if (r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
+            shapes.add(shapeName(recogniser.shapeOf(truth)), shapeName(likelierShape(r.shape_probabilities)));
+        }
+        if (errors.is_open() && r.label != truth)
+          errors << bag << "," << frame.camera << "," << frame.time << "," << truth << "," << segment.truth.overlap
+                 << "," << segment.truth.fraction << "," << segment.truth.points << "," << r.label << ","
+                 << r.label_confidence << "," << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << "\n";
+        if (centroid.allFinite() && !r.probabilities.empty() && r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
+        {
+          centroids.push_back(centroid);
+          results.push_back(r);
+          truths.push_back(truth);
+        }
+      }
+      const double recognition = tools::cpuMs() - frame_start;
+      recognition_ms.push_back(recognition);
+      segmentation_ms.push_back(frame.segmentation_cpu_ms);
+      decode_ms.push_back(frame.decode_cpu_ms);
+      frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
+      if (!frame.icp_frame)
+        steady_frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
+      if (!temporal)
+        return;
+      auto it = smoothers.find(frame.camera);
+      if (it == smoothers.end())
+        it = smoothers.emplace(frame.camera, TemporalSmoother(smoothing)).first;
+      const std::vector<Recognition> smoothed = it->second.update(centroids, results, recogniser);
+      for (std::size_t i = 0; i < smoothed.size(); ++i)
+      {
+        if (truths[i] == kBackgroundLabel)
+          smoothed_non_objects.add(smoothed[i].label);
+        else
+          smoothed_matrix.add(truths[i], smoothed[i].label);
+      }
+    });
+  }
+
+  const tools::Timing per_object = tools::summarise(object_ms), frame_all = tools::summarise(frame_ms),
+                      frame_steady = tools::summarise(steady_frame_ms), seg = tools::summarise(segmentation_ms),
+                      rec = tools::summarise(recognition_ms), decode = tools::summarise(decode_ms);
+  int object_segments = 0;
+  for (int c = 0; c < int(matrix.classes().size()); ++c)
+    object_segments += matrix.total(c);
+  printMatrix("method " + recogniser.method() + ", " + std::to_string(frames) + " camera frames of " +
+                  std::to_string(bags.size()) + " bag(s), " + std::to_string(object_segments) +
+                  " object segments, rows true, columns predicted:",
+              matrix);
+  std::cout << "mean per-class accuracy without cereals (the ten of thesis Table 14.1): "
+            << cv::format("%.4f", meanWithout(matrix, "cereals")) << ", lowest class "
+            << cv::format("%.4f", lowestClass(matrix)) << "\n";
+  non_objects.print("non-objects (segments in no object's box): ");
+  int overlap = 0;
+  for (const auto& [label, count] : non_object_overlap)
+    overlap += count;
+  std::cout << "  of the named ones, " << overlap << " carry the name of the object they touch (arm holding it)\n";
+  if (other_labels)
+    std::cout << other_labels << " segments of objects the model does not know, not counted\n";
+  printMatrix("shape stage alone:", shapes);
+  if (temporal)
+  {
+    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", smoothing.weight) + "):", smoothed_matrix);
+    smoothed_non_objects.print("non-objects with temporal smoothing: ");
+  }
+  // What a confidence threshold would trade: object segments kept right
+  // against non-objects named, on the raw best class of every segment.
+  std::cout << "threshold sweep (label = best class if its probability >= t, else unknown):\n"
+            << "     t  mean per-class  non-objects named\n";
+  std::vector<std::pair<float, std::pair<double, int>>> sweep;
+  for (float t = 0.f; t < 0.96f; t += 0.05f)
+  {
+    ConfusionMatrix m(object_labels);
+    int named = 0;
+    for (const Scored& s : scored)
+    {
+      const std::string label = s.confidence >= t && s.best != kBackgroundLabel ? s.best : kUnknownLabel;
+      if (s.truth == kBackgroundLabel)
+        named += label != kUnknownLabel;
+      else
+        m.add(s.truth, label);
+    }
+    sweep.push_back({ t, { m.meanClassAccuracy(), named } });
+    std::cout << cv::format("  %.2f  %14.4f  %17d\n", t, m.meanClassAccuracy(), named);
+  }
+  std::cout << "time per object (view + recognition): mean " << cv::format("%.2f", per_object.mean_ms) << " ms, p95 "
+            << cv::format("%.2f", per_object.p95_ms) << " ms\n"
+            << "CPU time per camera frame (512x424, one core): segmentation " << cv::format("%.1f", seg.mean_ms)
+            << " ms + recognition " << cv::format("%.1f", rec.mean_ms) << " ms = "
+            << cv::format("%.1f", frame_all.mean_ms) << " ms (p95 " << cv::format("%.1f", frame_all.p95_ms)
+            << "); after the ICP frames " << cv::format("%.1f", frame_steady.mean_ms) << " ms (p95 "
+            << cv::format("%.1f", frame_steady.p95_ms) << ", " << frame_steady.count << " frames); decoding "
+            << cv::format("%.1f", decode.mean_ms) << " ms\n";
+
+  cv::FileStorage fs = openJson(options.get("json"));
+  fs << "models" << options.get("models") << "method" << recogniser.method() << "bags" << bags << "camera_frames"
+     << int(frames) << "segments" << int(segments) << "objects" << object_segments << "unknown_threshold"
+     << recogniser.unknownThreshold() << "min_fraction" << bag_options.labelling.min_fraction;
+  writeMatrix(fs, matrix);
+  fs << "mean_class_accuracy_without_cereals" << meanWithout(matrix, "cereals") << "lowest_class_accuracy"
+     << lowestClass(matrix);
+  fs << "non_objects" << "{";
+  non_objects.write(fs);
+  fs << "named_as_touched_object" << overlap << "}";
+  fs << "threshold_sweep" << "[";
+  for (const auto& [t, v] : sweep)
+    fs << "{" << "threshold" << t << "mean_class_accuracy" << v.first << "non_objects_named" << v.second << "}";
+  fs << "]";
+  fs << "time_per_object_ms" << "{" << "mean" << per_object.mean_ms << "p95" << per_object.p95_ms << "}";
+  fs << "time_per_frame_ms" << "{" << "segmentation" << seg.mean_ms << "recognition" << rec.mean_ms << "mean"
+     << frame_all.mean_ms << "p95" << frame_all.p95_ms << "after_icp_mean" << frame_steady.mean_ms << "after_icp_p95"
+     << frame_steady.p95_ms << "decoding" << decode.mean_ms << "}";
+  fs << "shape_stage" << "{";
+  writeMatrix(fs, shapes);
+  fs << "}";
+  if (temporal)
+  {
+    fs << "temporal" << "{" << "weight" << smoothing.weight;
+    writeMatrix(fs, smoothed_matrix);
+    fs << "non_objects" << "{";
+    smoothed_non_objects.write(fs);
+    fs << "}" << "}";
+  }
+  if (options.has("png"))
+    cv::imwrite(options.get("png"), matrix.image("kitchen_recognition " + recogniser.method() +
+                                                 " on segments: mean per-class " +
+                                                 cv::format("%.1f %%", 100 * matrix.meanClassAccuracy())));
+  return 0;
+}
+
 /// Table plane normal of an mOSD scene (labels 1..9), pointing to the camera.
 Eigen::Vector3f tableUp(const pcl::PointCloud<pcl::PointXYZRGBL>& cloud, const std::string& where)
 {
@@ -253,9 +534,10 @@ int main(int argc, char** argv)
 {
   const tools::Options options(argc, argv, kUsage,
                                { "models", "json", "dataset", "mosd", "png", "min-visibility", "unknown-threshold",
-                                 "temporal", "errors" });
-  if (options.has("dataset") == options.has("mosd"))
-    options.fail("give exactly one of --dataset and --mosd");
+                                 "temporal", "errors", "perception-params", "reference-dir", "min-fraction" },
+                               {}, { "bag" });
+  if (int(options.has("dataset")) + int(options.has("mosd")) + int(options.has("bag")) != 1)
+    options.fail("give exactly one of --dataset, --bag and --mosd");
   options.get("json");
   cv::setNumThreads(1);  // times per object are one-core figures
   try
@@ -263,6 +545,8 @@ int main(int argc, char** argv)
     Recogniser recogniser = Recogniser::load(options.get("models"));
     if (options.has("unknown-threshold"))
       recogniser.setUnknownThreshold(float(options.number("unknown-threshold", 0)));
+    if (options.has("bag"))
+      return evaluateBags(options, recogniser);
     return options.has("mosd") ? evaluateMosd(options, recogniser) : evaluateDataset(options, recogniser);
   }
   catch (const std::exception& e)

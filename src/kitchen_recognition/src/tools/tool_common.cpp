@@ -11,7 +11,7 @@ namespace kitchen_recognition
 namespace tools
 {
 Options::Options(int argc, char** argv, const std::string& usage, const std::set<std::string>& valued,
-                 const std::set<std::string>& flags)
+                 const std::set<std::string>& flags, const std::set<std::string>& lists)
   : program_(argc > 0 ? argv[0] : "tool"), usage_(usage)
 {
   for (int i = 1; i < argc; ++i)
@@ -25,7 +25,15 @@ Options::Options(int argc, char** argv, const std::string& usage, const std::set
     if (arg.rfind("--", 0) != 0)
       fail("unexpected argument '" + arg + "'");
     const std::string key = arg.substr(2);
-    if (flags.count(key))
+    if (lists.count(key))
+    {
+      while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+        lists_[key].push_back(argv[++i]);
+      if (lists_[key].empty())
+        fail("option " + arg + " needs a value");
+      values_[key] = lists_[key].front();
+    }
+    else if (flags.count(key))
       values_[key] = "1";
     else if (valued.count(key))
     {
@@ -50,6 +58,12 @@ std::string Options::get(const std::string& key, const std::string& fallback) co
 {
   const auto it = values_.find(key);
   return it == values_.end() ? fallback : it->second;
+}
+
+std::vector<std::string> Options::list(const std::string& key) const
+{
+  const auto it = lists_.find(key);
+  return it == lists_.end() ? std::vector<std::string>() : it->second;
 }
 
 double Options::number(const std::string& key, double fallback) const

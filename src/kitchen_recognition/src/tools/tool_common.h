@@ -16,18 +16,22 @@ class Options
 {
 public:
   /// `valued` and `flags` list the accepted option names without "--".
+  /// `lists` are valued options that take one or more values ("--bags a.bag b.bag").
   Options(int argc, char** argv, const std::string& usage, const std::set<std::string>& valued,
-          const std::set<std::string>& flags = {});
+          const std::set<std::string>& flags = {}, const std::set<std::string>& lists = {});
   bool has(const std::string& key) const { return values_.count(key) > 0; }
   std::string get(const std::string& key) const;  ///< exits when missing
   std::string get(const std::string& key, const std::string& fallback) const;
   double number(const std::string& key, double fallback) const;  ///< exits when not a number
+  /// Values of a list option (empty when not given).
+  std::vector<std::string> list(const std::string& key) const;
   [[noreturn]] void fail(const std::string& message) const;
 
 private:
   std::string program_;
   std::string usage_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> lists_;
 };
 
 /// Mean and 95th percentile of durations in milliseconds.

@@ -1,5 +1,8 @@
 // train_recogniser: trains the shape and colour models of one method on the
-// labelled objects of a make_recognition_dataset directory and writes them.
+// labelled objects of a make_recognition_dataset directory, or on
+// kitchen_perception's segments of kitchen_sim bags labelled from the
+// simulator's ground truth, and writes them.
+#include "bag_segments.h"
 #include "tool_common.h"
 
 #include "kitchen_recognition/dataset.h"
@@ -8,74 +11,173 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 
 using namespace kitchen_recognition;
 
-int main(int argc, char** argv)
+namespace
 {
-  const tools::Options options(argc, argv,
-                               "--dataset DIR --out MODEL_DIR [--method thesis|improved (default)] [--views N]"
-                               " [--min-visibility F] [--seed S]\n"
-                               "  --views N           training views per object (default 30, thesis Table 14.3)\n"
-                               "  --min-visibility F  skip objects less visible than this fraction (default 0.5)\n"
-                               "  --seed S            which views are drawn (default 0)",
-                               { "dataset", "out", "method", "views", "min-visibility", "seed" });
-  const int views_per_object = int(options.number("views", 30));
-  const float min_visibility = float(options.number("min-visibility", 0.5));
-  if (views_per_object < 2)
-    options.fail("--views must be at least 2");
-  try
+const char* const kUsage =
+    "(--dataset DIR | --bags FILE...) --out MODEL_DIR [--method thesis|improved (default)] [--views N]\n"
+    "  [--min-visibility F] [--seed S] [--perception-params YAML] [--reference-dir DIR|none] [--min-fraction F]\n"
+    "  [--background-views N]\n"
+    "  --dataset DIR          views of make_recognition_dataset (the simulator's id-buffer masks)\n"
+    "  --bags FILE...         kitchen_sim bags: kitchen_perception's segments, each named by the ground-truth\n"
+    "                         box holding most of it; non-objects (arm, hand) are left out\n"
+    "  --views N              training views per object (default 30, thesis Table 14.3)\n"
+    "  --min-visibility F     dataset: skip objects less visible than this fraction (default 0.5)\n"
+    "  --min-fraction F       bags: a segment is an object when this fraction of it lies in the object's box\n"
+    "                         (default 0.8: no arm or neighbour in the training samples)\n"
+    "  --perception-params Y  bags: kitchen_perception stage parameters (default its config/default.yaml)\n"
+    "  --reference-dir DIR    bags: <camera>.pcd ICP reference clouds (default kitchen_bringup's; none = tf)\n"
+    "  --background-views N   bags, improved: train a reject class from up to N non-object segments (arm, hand,\n"
+    "                         the hand with what it carries: less than half of it in any object's box); a\n"
+    "                         segment it wins is reported unknown (default 0: no reject class)\n"
+    "  --seed S               which views are drawn (default 0)";
+
+using Order = std::map<std::string, std::size_t>;  // label -> position: the kitchen's object ids
+
+/// Draws up to `per_label` of each label's candidates at random.
+template <class T>
+std::map<std::string, std::vector<T>> draw(std::map<std::string, std::vector<T>> candidates, int per_label,
+                                           unsigned seed)
+{
+  std::mt19937 rng(seed);
+  for (auto& [label, list] : candidates)
   {
-    Recogniser recogniser = Recogniser::forMethod(options.get("method", "improved"));
-    const std::vector<DatasetView> views = readDataset(options.get("dataset"));
+    std::shuffle(list.begin(), list.end(), rng);
+    if (int(list.size()) < per_label)
+      std::cerr << "train_recogniser: only " << list.size() << " views of " << label << "\n";
+    if (int(list.size()) > per_label)
+      list.resize(std::size_t(per_label));
+  }
+  return candidates;
+}
 
-    // Draw the training objects of each label at random among the dataset's views.
-    std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> candidates;
-    std::map<std::string, std::size_t> order;  // labels in dataset order: the kitchen's object ids
-    for (std::size_t v = 0; v < views.size(); ++v)
-      for (std::size_t o = 0; o < views[v].objects.size(); ++o)
-      {
-        const DatasetObject& object = views[v].objects[o];
-        order.emplace(object.label, order.size());
-        if (object.visibility >= min_visibility)
-          candidates[object.label].emplace_back(v, o);
-      }
-    std::mt19937 rng(unsigned(options.number("seed", 0)));
-    std::map<std::size_t, std::vector<std::size_t>> chosen;  // view -> objects
-    for (auto& [label, list] : candidates)
+std::size_t fromDataset(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+                        std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
+{
+  const float min_visibility = float(options.number("min-visibility", 0.5));
+  const std::vector<DatasetView> views = readDataset(options.get("dataset"));
+  // Draw the training objects of each label at random among the dataset's views.
+  std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> candidates;
+  for (std::size_t v = 0; v < views.size(); ++v)
+    for (std::size_t o = 0; o < views[v].objects.size(); ++o)
     {
-      std::shuffle(list.begin(), list.end(), rng);
-      if (int(list.size()) < views_per_object)
-        std::cerr << "train_recogniser: only " << list.size() << " views of " << label << "\n";
-      for (std::size_t k = 0; k < list.size() && int(k) < views_per_object; ++k)
-        chosen[list[k].first].push_back(list[k].second);
+      const DatasetObject& object = views[v].objects[o];
+      order.emplace(object.label, order.size());
+      if (object.visibility >= min_visibility)
+        candidates[object.label].emplace_back(v, o);
     }
-
-    std::vector<LabelledView> objects;
-    std::size_t skipped = 0;
-    for (const auto& [v, object_indices] : chosen)
+  std::map<std::size_t, std::vector<std::size_t>> chosen;  // view -> objects
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+    for (const auto& [v, o] : list)
+      chosen[v].push_back(o);
+  for (const auto& [v, object_indices] : chosen)
+  {
+    const Cloud::Ptr cloud = loadCloud(views[v]);
+    for (std::size_t o : object_indices)
     {
-      const Cloud::Ptr cloud = loadCloud(views[v]);
-      for (std::size_t o : object_indices)
+      const DatasetObject& object = views[v].objects[o];
+      try
       {
-        const DatasetObject& object = views[v].objects[o];
+        objects.push_back({ ObjectView(*cloud, object.indices, views[v].up, Eigen::Vector3f::Zero(),
+                                       recogniser.viewParams()),
+                            object.label, object.shape });
+      }
+      catch (const InputError&)
+      {
+        ++skipped;
+      }
+    }
+  }
+  return candidates.size();
+}
+
+std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+                     std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
+{
+  tools::BagSegmentsOptions bag_options;
+  bag_options.perception_params = options.get("perception-params", "");
+  bag_options.reference_dir = options.get("reference-dir", "");
+  bag_options.labelling.min_fraction = float(options.number("min-fraction", 0.8));
+  // Views are small (the object's points only), so every candidate is kept
+  // and the draw happens at the end.
+  std::map<std::string, std::vector<std::shared_ptr<LabelledView>>> candidates, rejects;
+  std::size_t background = 0, frames = 0;
+  const int background_views = int(options.number("background-views", 0));
+  for (const std::string& bag : options.list("bags"))
+    tools::forEachCameraFrame(bag, bag_options, [&](const tools::CameraFrame& frame) {
+      ++frames;
+      for (const auto& label : frame.ground_truth_labels)
+        order.emplace(label, order.size());
+      for (const tools::Segment& segment : frame.segments)
+      {
+        // Objects: at least min_fraction in its box; non-objects: less than
+        // half in any box (what evaluate_recognition counts as non-objects).
+        const bool reject = segment.truth.label == kBackgroundLabel && segment.truth.fraction < 0.5f;
+        if (segment.truth.label == kBackgroundLabel)
+          ++background;
+        if (segment.truth.label == kBackgroundLabel && !(reject && background_views > 0))
+          continue;
         try
         {
-          objects.push_back({ ObjectView(*cloud, object.indices, views[v].up, Eigen::Vector3f::Zero(),
-                                         recogniser.viewParams()),
-                              object.label, object.shape });
+          auto view = std::make_shared<LabelledView>(LabelledView{
+              ObjectView(*frame.cloud, segment.indices, frame.up, frame.viewpoint, recogniser.viewParams()),
+              segment.truth.label, segment.truth.shape });
+          (reject ? rejects : candidates)[segment.truth.label].push_back(view);
         }
         catch (const InputError&)
         {
           ++skipped;
         }
       }
-    }
+    });
+  std::cout << "train_recogniser: " << frames << " camera frames, object segments:";
+  for (const auto& [label, list] : candidates)
+    std::cout << " " << label << " " << list.size();
+  std::cout << "; " << background << " non-object segments";
+  for (const auto& [label, list] : rejects)
+    std::cout << ", " << list.size() << " of them for the reject class";
+  std::cout << "\n";
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+    for (const auto& view : list)
+      objects.push_back(*view);
+  order.emplace(kBackgroundLabel, order.size());  // the reject class last
+  for (const auto& [label, list] : draw(rejects, background_views, unsigned(options.number("seed", 0))))
+    for (const auto& view : list)
+      objects.push_back(*view);
+  return candidates.size() + rejects.size();
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const tools::Options options(argc, argv, kUsage,
+                               { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
+                                 "reference-dir", "min-fraction", "background-views" },
+                               {}, { "bags" });
+  if (options.has("dataset") == options.has("bags"))
+    options.fail("give exactly one of --dataset and --bags");
+  const int views_per_object = int(options.number("views", 30));
+  if (views_per_object < 2)
+    options.fail("--views must be at least 2");
+  options.get("out");
+  cv::setNumThreads(1);
+  try
+  {
+    Recogniser recogniser = Recogniser::forMethod(options.get("method", "improved"));
+    std::vector<LabelledView> objects;
+    std::size_t skipped = 0;
+    Order order;
+    const std::size_t classes = options.has("bags") ?
+                                    fromBags(options, recogniser, views_per_object, objects, skipped, order) :
+                                    fromDataset(options, recogniser, views_per_object, objects, skipped, order);
     std::stable_sort(objects.begin(), objects.end(),
                      [&](const LabelledView& a, const LabelledView& b) { return order[a.label] < order[b.label]; });
     std::cout << "train_recogniser: method " << recogniser.method() << ", " << objects.size() << " objects of "
-              << candidates.size() << " classes (" << skipped << " too small)\n";
+              << classes << " classes (" << skipped << " too small)\n";
     const double start = tools::nowMs();
     recogniser.train(objects);
     recogniser.save(options.get("out"));
