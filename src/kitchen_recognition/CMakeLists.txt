@@ -82,8 +82,19 @@ if(CATKIN_ENABLE_TESTING)
     test/test_features.cpp
     test/test_classifiers.cpp
     test/test_recogniser.cpp
+    test/test_segment_labelling.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} GTest::gtest_main)
+
+  # The bag tools on the committed test_bags/static_3cam.bag (~30 s of CPU, ICP frames dominate).
+  catkin_add_gtest(test_bag_tools test/test_bag_tools.cpp TIMEOUT 600)
+  target_link_libraries(test_bag_tools ${OpenCV_LIBRARIES} GTest::gtest_main)
+  add_dependencies(test_bag_tools evaluate_recognition train_recogniser)
+  target_compile_definitions(test_bag_tools PRIVATE
+    KITCHEN_WORKSPACE_DIR="${PROJECT_SOURCE_DIR}/../.."
+    KITCHEN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    EVALUATE_RECOGNITION="$<TARGET_FILE:evaluate_recognition>"
+    TRAIN_RECOGNISER="$<TARGET_FILE:train_recogniser>")
   find_package(rostest REQUIRED)
   add_rostest(test/object_recognition.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()
