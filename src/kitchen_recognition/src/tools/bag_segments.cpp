@@ -160,9 +160,14 @@ void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& o
       if (!state.pipeline)
       {
         state.pipeline = std::make_unique<kp::Pipeline>(params);
-        state.pipeline->registrar().setInitialTransform(
-            tree.lookup(options.world_frame, state.depth->header.frame_id).cast<float>());
-        if (options.reference_dir != "none")
+        const std::string& optical = state.depth->header.frame_id;
+        if (options.reference_dir == "true")
+          state.pipeline->registrar().setInitialTransform(
+              (tree.lookup(options.world_frame, name + "_true_link") * tree.lookup(name + "_link", optical))
+                  .cast<float>());
+        else
+          state.pipeline->registrar().setInitialTransform(tree.lookup(options.world_frame, optical).cast<float>());
+        if (options.reference_dir != "none" && options.reference_dir != "true")
         {
           const std::string path = reference_dir + "/" + name + ".pcd";
           kp::Cloud reference;

@@ -23,7 +23,10 @@ struct BagSegmentsOptions
   /// YAML of kitchen_perception's stage parameters ("" = its config/default.yaml).
   std::string perception_params;
   /// Directory with <camera>.pcd reference clouds for the ICP refinement
-  /// ("" = kitchen_bringup's config/ground_truth; "none" keeps the bag's tf).
+  /// ("" = kitchen_bringup's config/ground_truth; "none" keeps the bag's
+  /// tf; "true" takes the simulator's true camera pose, world ->
+  /// <camera>_true_link, and runs no ICP: a ground truth for training, not
+  /// what the camera pipeline does).
   std::string reference_dir;
   std::string world_frame = "world";
   SegmentLabellingParams labelling;

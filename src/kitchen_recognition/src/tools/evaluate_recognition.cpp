@@ -39,7 +39,7 @@ const char* const kUsage =
     "                         segments in no object's box are non-objects (arm, hand), counted apart\n"
     "  --perception-params Y  kitchen_perception stage parameters (default its config/default.yaml)\n"
     "  --reference-dir DIR    <camera>.pcd ICP reference clouds (default kitchen_bringup's config/ground_truth;\n"
-    "                         none = the bag's tf)\n"
+    "                         none = the bag's tf; true = the simulator's true camera pose, no ICP)\n"
     "  --min-fraction F       a segment is an object when this fraction of it lies in the object's box (0.5)\n"
     "  --mosd DIR             real mOSD learn scenes: evaluates the shape stage only\n"
     "  --min-visibility F     skip objects less visible than this fraction (default 0.5)\n"
@@ -70,7 +70,8 @@ void writeMatrix(cv::FileStorage& fs, const ConfusionMatrix& m)
   fs << "]" << "per_class_accuracy" << "{";
   const std::vector<double> accuracy = m.perClassAccuracy();
   for (std::size_t c = 0; c < accuracy.size(); ++c)
-    fs << m.classes()[c] << accuracy[c];
+    if (m.total(int(c)) > 0)  // a class with no sample (not in the scene) has no accuracy
+      fs << m.classes()[c] << accuracy[c];
   fs << "}" << "mean_class_accuracy" << m.meanClassAccuracy();
 }
 
