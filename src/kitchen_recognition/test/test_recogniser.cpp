@@ -243,3 +243,49 @@ TEST(ConfusionMatrix, ImageHasOneCellPerEntry)
   EXPECT_GT(image.cols, 4 * 56);
   EXPECT_GT(image.rows, 3 * 56);
 }
+
+namespace
+{
+/// The five kinds plus a large skin-coloured "arm" trained as kBackgroundLabel.
+std::vector<LabelledView> trainingWithReject()
+{
+  std::vector<LabelledView> training;
+  for (const auto& kind : kinds())
+    for (int i = 0; i < 12; ++i)
+      training.push_back({ test::view(render(object(kind, 0.37f * i, unsigned(i)))), kind.label, kind.shape });
+  const Kind arm{ kBackgroundLabel, Shape::kBox, { 0.25f, 0.09f, 0.07f }, { 120, 160, 220 } };
+  for (int i = 0; i < 12; ++i)
+    training.push_back({ test::view(render(object(arm, 0.37f * i, unsigned(i)))), kBackgroundLabel, Shape::kUnknown });
+  return training;
+}
+}  // namespace
+
+TEST(RecogniserReject, ARejectedSegmentIsUnknownAndObjectsKeepTheirNames)
+{
+  Recogniser r = Recogniser::forMethod("improved");
+  r.train(trainingWithReject());
+  EXPECT_TRUE(r.hasRejectClass());
+  EXPECT_EQ(r.objectLabels().size(), kinds().size());
+  const Kind arm{ kBackgroundLabel, Shape::kBox, { 0.25f, 0.09f, 0.07f }, { 120, 160, 220 } };
+  const auto scene = render(object(arm, 0.2f, 99));
+  const Recognition rejected = r.recognise(scene.cloud, scene.indices, scene.up, scene.viewpoint);
+  EXPECT_EQ(rejected.label, kUnknownLabel);
+  for (const auto& kind : kinds())
+  {
+    const auto s = render(object(kind, 0.2f, 99));
+    EXPECT_EQ(r.recognise(s.cloud, s.indices, s.up, s.viewpoint).label, kind.label);
+  }
+  // and it survives saving and loading
+  const auto dir = std::filesystem::temp_directory_path() / ("kr_reject_" + std::to_string(::getpid()));
+  r.save(dir.string());
+  const Recogniser loaded = Recogniser::load(dir.string());
+  EXPECT_TRUE(loaded.hasRejectClass());
+  EXPECT_EQ(loaded.recognise(scene.cloud, scene.indices, scene.up, scene.viewpoint).label, kUnknownLabel);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecogniserReject, HardGatingHasNoRejectClass)
+{
+  Recogniser r = Recogniser::forMethod("thesis");
+  EXPECT_THROW(r.train(trainingWithReject()), std::invalid_argument);
+}
