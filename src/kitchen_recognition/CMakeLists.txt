@@ -68,6 +68,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 catkin_install_python(PROGRAMS scripts/make_recognition_dataset DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/record_recognition_bags DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_recognition evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
