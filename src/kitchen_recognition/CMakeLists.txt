@@ -10,13 +10,17 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   kitchen_msgs
+  kitchen_perception
+  kitchen_rgbd
   message_filters
   nodelet
   pcl_conversions
   pluginlib
+  rosbag
   roscpp
   roslib
   sensor_msgs
+  tf2_msgs
   tf2_ros
 )
 find_package(Eigen3 REQUIRED)
@@ -43,12 +47,16 @@ add_library(${PROJECT_NAME}
   src/lib/features.cpp
   src/lib/object_view.cpp
   src/lib/recogniser.cpp
+  src/lib/segment_labelling.cpp
   src/lib/temporal_smoothing.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
-# Command-line tools (no ROS master needed).
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp)
+# Command-line tools (no ROS master needed). The bag reader runs
+# kitchen_perception's segmentation on kitchen_sim bags (rosbag API, no roscore).
+add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp src/tools/bag_segments.cpp)
+target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
 foreach(tool train_recogniser evaluate_recognition bench_recognition)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
@@ -60,6 +68,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 catkin_install_python(PROGRAMS scripts/make_recognition_dataset DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/record_recognition_bags DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_recognition evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -74,8 +83,19 @@ if(CATKIN_ENABLE_TESTING)
     test/test_features.cpp
     test/test_classifiers.cpp
     test/test_recogniser.cpp
+    test/test_segment_labelling.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} GTest::gtest_main)
+
+  # The bag tools on the committed test_bags/static_3cam.bag (~30 s of CPU, ICP frames dominate).
+  catkin_add_gtest(test_bag_tools test/test_bag_tools.cpp TIMEOUT 600)
+  target_link_libraries(test_bag_tools ${OpenCV_LIBRARIES} GTest::gtest_main)
+  add_dependencies(test_bag_tools evaluate_recognition train_recogniser)
+  target_compile_definitions(test_bag_tools PRIVATE
+    KITCHEN_WORKSPACE_DIR="${PROJECT_SOURCE_DIR}/../.."
+    KITCHEN_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    EVALUATE_RECOGNITION="$<TARGET_FILE:evaluate_recognition>"
+    TRAIN_RECOGNISER="$<TARGET_FILE:train_recogniser>")
   find_package(rostest REQUIRED)
   add_rostest(test/object_recognition.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()
