@@ -15,6 +15,7 @@ find_package(catkin REQUIRED COMPONENTS
   message_filters
   nodelet
   pcl_conversions
+  pcl_ros
   pluginlib
   rosbag
   roscpp

@@ -25,6 +25,7 @@
   <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pcl_conversions</depend>
+  <depend>pcl_ros</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>

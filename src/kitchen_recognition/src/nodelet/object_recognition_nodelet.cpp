@@ -15,9 +15,9 @@
 #include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
+#include <pcl_ros/point_cloud.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/package.h>
-#include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -38,7 +38,9 @@ public:
 
 private:
   using Config = kitchen_recognition::ObjectRecognitionConfig;
-  using Policy = message_filters::sync_policies::ExactTime<sensor_msgs::PointCloud2, kitchen_msgs::ObjectArray>;
+  // The cloud arrives as PCL's type: inside the camera's manager the calibration's cloud is
+  // then passed by pointer, not serialized and converted again (7 MB a frame).
+  using Policy = message_filters::sync_policies::ExactTime<Cloud, kitchen_msgs::ObjectArray>;
 
   void onInit() override
   {
@@ -139,7 +141,7 @@ private:
     return true;
   }
 
-  void onFrame(const sensor_msgs::PointCloud2ConstPtr& cloud_msg, const kitchen_msgs::ObjectArrayConstPtr& objects_msg)
+  void onFrame(const boost::shared_ptr<const Cloud>& cloud_msg, const kitchen_msgs::ObjectArrayConstPtr& objects_msg)
   {
     // Frames are processed one at a time: the smoother's tracks need them in order.
     std::lock_guard<std::mutex> lock(process_mutex_);
@@ -154,20 +156,20 @@ private:
                              cloud_msg->height);
       return;
     }
-    if (cloud_msg->header.stamp + ros::Duration(1.0) < last_stamp_)
+    const std_msgs::Header header = pcl_conversions::fromPCL(cloud_msg->header);
+    if (header.stamp + ros::Duration(1.0) < last_stamp_)
     {
       // A looping bag or a restarted simulation: the transforms and tracks kept are of the future.
       NODELET_WARN("frame stamps went back %.1f s (input restarted?): transforms and object tracks cleared",
-                   (last_stamp_ - cloud_msg->header.stamp).toSec());
+                   (last_stamp_ - header.stamp).toSec());
       tf_buffer_->clear();
       smoother_.reset();
     }
-    last_stamp_ = cloud_msg->header.stamp;
+    last_stamp_ = header.stamp;
     Eigen::Vector3f up, viewpoint;
-    if (!geometry(cloud_msg->header, up, viewpoint))
+    if (!geometry(header, up, viewpoint))
       return;
-    Cloud cloud;
-    pcl::fromROSMsg(*cloud_msg, cloud);
+    const Cloud& cloud = *cloud_msg;
 
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(*objects_msg));
     std::vector<std::size_t> recognised;
@@ -214,7 +216,7 @@ private:
   std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;
 
   std::mutex connect_mutex_;
-  message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_sub_;
+  message_filters::Subscriber<Cloud> cloud_sub_;
   message_filters::Subscriber<kitchen_msgs::ObjectArray> objects_sub_;
   std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
   ros::Publisher publisher_;  ///< destroyed first: its connection callback uses the subscribers
