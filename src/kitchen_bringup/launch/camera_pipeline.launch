@@ -8,7 +8,7 @@
   <arg name="perception_params" default="$(find kitchen_perception)/config/default.yaml" doc="stage parameters of this site"/>
   <arg name="ground_truth" default="$(eval '' if source == 'kinect2' else find('kitchen_bringup') + '/config/ground_truth/' + camera + '.pcd')"
        doc="world-frame reference cloud for the ICP refinement of the camera pose; empty keeps the tf calibration"/>
-  <arg name="recognition_method" default="improved" doc="improved | thesis"/>
+  <arg name="recognition_method" default="improved_reject" doc="improved_reject (hands and arms: unknown) | improved | thesis"/>
 
   <machine name="$(arg machine)" address="$(arg machine)" env-loader="$(find kitchen_bringup)/scripts/env_loader" default="true"/>
 
