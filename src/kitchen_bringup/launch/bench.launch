@@ -8,7 +8,7 @@
          roslaunch kitchen_bringup bench.launch [rate:=5] [seconds:=30] [json:=OUT] -->
   <arg name="rate" default="5.0" doc="camera frames per second, per camera"/>
   <arg name="seconds" default="30.0" doc="measured time after the warm-up"/>
-  <arg name="warmup" default="10.0" doc="seconds before measuring (ICP, start-up)"/>
+  <arg name="warmup" default="25.0" doc="seconds before measuring: start-up and the ICP frames (1-3 s each) are not steady state"/>
   <arg name="json" default="" doc="write the figures here; empty: print only"/>
 
   <param name="use_sim_time" value="false"/>

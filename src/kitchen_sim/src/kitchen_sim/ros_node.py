@@ -37,7 +37,8 @@ class SimNode:
         self.camera_pubs = []
         for camera in sim.cameras:
             topics = ros_msgs.camera_topics(camera)
-            pubs = {key: (rospy.Publisher(topics[key], kind, queue_size=2), build) for key, kind, build in CAMERA_TOPICS}
+            # A few frames of slack: a subscriber busy for one frame period loses none of them.
+            pubs = {key: (rospy.Publisher(topics[key], kind, queue_size=5), build) for key, kind, build in CAMERA_TOPICS}
             self.camera_pubs.append((camera, pubs, rospy.Publisher(topics['camera_info'], CameraInfo, queue_size=2)))
         self.objects = rospy.Publisher('~ground_truth/objects', ObjectArray, queue_size=5)
         self.events = rospy.Publisher('~ground_truth/events', EventArray, queue_size=5)
