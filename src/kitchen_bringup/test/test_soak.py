@@ -29,5 +29,5 @@ def test_longest_silence_includes_the_ends_of_the_span():
 
 def test_every_input_frame_is_processed_or_counted_as_dropped():
     f = frame_accounting(inputs=100, processed=90, dropped_bad=4)
-    assert f['dropped_by_queue'] == 6
-    assert f['processed'] + f['dropped_bad_input'] + f['dropped_by_queue'] == f['input_frames']
+    assert f['not_taken_in'] == 6
+    assert f['processed'] + f['dropped_bad_input'] + f['not_taken_in'] == f['input_frames']

@@ -38,6 +38,7 @@ class TopicCounter:
 
 def frame_accounting(inputs, processed, dropped_bad):
     """A camera's frames: every input frame is processed, dropped as bad input (counted by the
-    stage), or dropped by the queue policy (a stage busy with newer frames keeps queue_size)."""
+    stage), or not taken in: dropped by the queue policy (a stage busy with newer frames keeps
+    queue_size) or cleared with the synchronizer queues when a looping bag starts over."""
     return {'input_frames': inputs, 'processed': processed, 'dropped_bad_input': dropped_bad,
-            'dropped_by_queue': max(0, inputs - processed - dropped_bad)}
+            'not_taken_in': max(0, inputs - processed - dropped_bad)}
