@@ -5,7 +5,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'src'))
-from kitchen_bringup.soak import TopicCounter, frame_accounting, memory_growth, rss_kib  # noqa: E402
+from kitchen_bringup.soak import TopicCounter, frame_accounting, memory_trend, rss_kib  # noqa: E402
 
 
 def test_memory_of_this_process_is_read_and_a_missing_process_is_none():
@@ -13,10 +13,15 @@ def test_memory_of_this_process_is_read_and_a_missing_process_is_none():
     assert rss_kib(2 ** 22 + 12345) is None
 
 
-def test_memory_growth_in_percent_of_the_warm_value():
-    growth = memory_growth({'/a': 1000, '/b': 2000}, {'/a': 1050})
-    assert growth['/a']['growth_percent'] == pytest.approx(5.0)
-    assert growth['/b'] == {'warm_kib': 2000, 'end_kib': None, 'growth_percent': None}
+def test_memory_growth_compares_medians_of_the_first_and_last_thirds():
+    swinging = [1000, 1070, 1000, 1000, 1070, 1000]  # a frame in flight now and then: no growth
+    growing = [1000, 1000, 1020, 1030, 1100, 1100]
+    samples = [{'minute': i, 'kib': {'/a': a, '/b': b}} for i, (a, b) in enumerate(zip(swinging, growing))]
+    trend = memory_trend(samples)
+    assert trend['/a']['growth_percent'] == pytest.approx(0.0)
+    assert trend['/b']['growth_percent'] == pytest.approx(10.0)
+    gone = memory_trend([{'minute': 0, 'kib': {'/c': 500}}, {'minute': 1, 'kib': {}}, {'minute': 2, 'kib': {}}])
+    assert gone['/c']['last_kib'] is None and gone['/c']['growth_percent'] is None
 
 
 def test_longest_silence_includes_the_ends_of_the_span():

@@ -1,5 +1,6 @@
 """Figures of a soak run (ROS-free): memory growth per process, rates and stalls of output
 topics, and the frame accounting of each camera pipeline."""
+import statistics
 from dataclasses import dataclass, field
 
 
@@ -15,12 +16,17 @@ def rss_kib(pid):
     return None
 
 
-def memory_growth(warm, end):
-    """{name: kib} after warm-up and at the end -> {name: {warm_kib, end_kib, growth_percent}}."""
+def memory_trend(samples):
+    """[{minute, kib: {name: KiB}}] over the run -> {name: {first_kib, last_kib, growth_percent}}:
+    medians of the first and of the last third of the samples, since a camera manager's memory
+    swings by a frame's clouds (7-14 MB) with whatever is in flight when it is sampled."""
+    third = max(1, len(samples) // 3)
     out = {}
-    for name, before in warm.items():
-        after = end.get(name)
-        out[name] = {'warm_kib': before, 'end_kib': after,
+    for name in samples[0]['kib']:
+        first = [s['kib'][name] for s in samples[:third] if s['kib'].get(name) is not None]
+        last = [s['kib'][name] for s in samples[-third:] if s['kib'].get(name) is not None]
+        before, after = (statistics.median(first) if first else None), (statistics.median(last) if last else None)
+        out[name] = {'first_kib': before, 'last_kib': after,
                      'growth_percent': None if not before or after is None else 100.0 * (after - before) / before}
     return out
 
