@@ -5,7 +5,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'src'))
-from kitchen_bringup.soak import TopicCounter, frame_accounting, memory_trend, rss_kib  # noqa: E402
+from kitchen_bringup.soak import TopicCounter, frame_accounting, memory_trend, rate_and_latency, rss_kib  # noqa: E402
 
 
 def test_memory_of_this_process_is_read_and_a_missing_process_is_none():
@@ -36,3 +36,10 @@ def test_every_input_frame_is_processed_or_counted_as_dropped():
     f = frame_accounting(inputs=100, processed=90, dropped_bad=4)
     assert f['not_taken_in'] == 6
     assert f['processed'] + f['dropped_bad_input'] + f['not_taken_in'] == f['input_frames']
+
+
+def test_rate_and_latency_of_a_topic():
+    r = rate_and_latency([0.05] * 19 + [0.25], 4.0)
+    assert r['messages'] == 20 and r['rate_hz'] == pytest.approx(5.0)
+    assert r['latency_mean_ms'] == pytest.approx(60.0) and r['latency_p95_ms'] == pytest.approx(60.0)
+    assert rate_and_latency([], 4.0)['latency_mean_ms'] is None

@@ -1,7 +1,9 @@
-"""Figures of a soak run (ROS-free): memory growth per process, rates and stalls of output
+"""Figures of the bench and soak runs (ROS-free): rate and latency of a topic; memory growth per process, rates and stalls of output
 topics, and the frame accounting of each camera pipeline."""
 import statistics
 from dataclasses import dataclass, field
+
+import numpy as np
 
 
 def rss_kib(pid):
@@ -48,3 +50,11 @@ def frame_accounting(inputs, processed, dropped_bad):
     queue_size) or cleared with the synchronizer queues when a looping bag starts over."""
     return {'input_frames': inputs, 'processed': processed, 'dropped_bad_input': dropped_bad,
             'not_taken_in': max(0, inputs - processed - dropped_bad)}
+
+
+def rate_and_latency(latencies_s, seconds):
+    """Latencies (s) of the messages of one topic over a span -> rate and mean / p95 latency (ms)."""
+    latencies = np.array(latencies_s, dtype=float) * 1e3
+    return {'messages': len(latencies), 'rate_hz': len(latencies) / seconds,
+            'latency_mean_ms': float(latencies.mean()) if len(latencies) else None,
+            'latency_p95_ms': float(np.percentile(latencies, 95)) if len(latencies) else None}
