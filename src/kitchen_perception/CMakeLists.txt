@@ -112,4 +112,6 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # Empty, NaN, unorganized, colourless, oversized, corrupt clouds, unknown frames, stamps going back.
   add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  # The manager killed: restarted with its stages, objects again.
+  add_rostest(test/manager_respawn.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
 endif()

@@ -7,29 +7,31 @@
   <arg name="world_frame" default="world" doc="frame of the outputs, z up"/>
   <arg name="manager" default="$(arg camera)_manager" doc="nodelet manager name (global)"/>
   <arg name="start_manager" default="true" doc="false to load into a manager started elsewhere"/>
+  <arg name="respawn" default="true" doc="restart a manager that dies; its nodelets' loaders see the broken bond, exit and load them again"/>
 
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
+        respawn="$(arg respawn)"/>
 
   <group ns="$(arg camera)">
     <rosparam command="load" file="$(arg params)"/>
 
-    <node pkg="nodelet" type="nodelet" name="calibration" args="load kitchen_perception/Calibration /$(arg manager)">
+    <node pkg="nodelet" type="nodelet" name="calibration" args="load kitchen_perception/Calibration /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="sd/points"/>
       <param name="ground_truth" value="$(arg ground_truth)"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="registered_frame" value="$(arg camera)_rgb_optical_frame_registered"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="plane_segmentation" args="load kitchen_perception/PlaneSegmentation /$(arg manager)">
+    <node pkg="nodelet" type="nodelet" name="plane_segmentation" args="load kitchen_perception/PlaneSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/subsampled"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="surface_segmentation" args="load kitchen_perception/SurfaceSegmentation /$(arg manager)">
+    <node pkg="nodelet" type="nodelet" name="surface_segmentation" args="load kitchen_perception/SurfaceSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/subsampled"/>
       <remap from="~planes" to="plane_segmentation/planes"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="object_segmentation" args="load kitchen_perception/ObjectSegmentation /$(arg manager)">
+    <node pkg="nodelet" type="nodelet" name="object_segmentation" args="load kitchen_perception/ObjectSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/cut"/>
       <remap from="~surfaces" to="surface_segmentation/surfaces"/>
       <param name="camera" value="$(arg camera)"/>

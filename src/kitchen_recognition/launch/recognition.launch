@@ -5,6 +5,7 @@
   <arg name="camera" default="cam1"/>
   <arg name="manager" default="$(arg camera)_manager"/>
   <arg name="start_manager" default="true"/>
+  <arg name="respawn" default="true" doc="restart the manager when it dies, reload the nodelet when its manager's bond breaks"/>
   <arg name="cloud" default="$(arg camera)/sd/points"/>
   <arg name="objects" default="$(arg camera)/objects"/>
   <arg name="output" default="$(arg camera)/recognised_objects"/>
@@ -13,9 +14,10 @@
   <arg name="world_frame" default="world"/>
   <arg name="camera_frame" default="" doc="frame of the camera, when the cloud is not in it (normals face the camera)"/>
 
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
+        respawn="$(arg respawn)"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg camera)_object_recognition" output="screen"
+  <node pkg="nodelet" type="nodelet" name="$(arg camera)_object_recognition" output="screen" respawn="$(arg respawn)"
         args="load kitchen_recognition/ObjectRecognition $(arg manager)">
     <remap from="~cloud" to="$(arg cloud)"/>
     <remap from="~objects" to="$(arg objects)"/>
