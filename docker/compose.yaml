@@ -21,6 +21,8 @@ services:
       ROS_MASTER_URI: http://master:11311
       ROS_HOSTNAME: master
     command: roscore
+    # a new master gets the running nodes' registrations from core's master_watchdog
+    restart: always
 
   core:
     <<: *ros

@@ -47,6 +47,9 @@
     </include>
 
     <node pkg="kitchen_bringup" type="action_text" name="action_text" output="log"/>
+    <!-- With a master started apart (roscore): a restarted master gets the running nodes'
+         registrations and the parameters again (see kitchen_bringup/README.md, Faults). -->
+    <node pkg="kitchen_bringup" type="master_watchdog" name="master_watchdog" output="log" respawn="true"/>
     <node if="$(arg gui)" pkg="rviz" type="rviz" name="rviz" args="-d $(find kitchen_bringup)/rviz/kitchen.rviz"/>
     <node if="$(eval demo_json != '')" pkg="kitchen_bringup" type="demo_monitor" name="demo_monitor" output="screen" required="true">
       <param name="json" value="$(arg demo_json)"/>
