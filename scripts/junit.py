@@ -4,6 +4,7 @@
   junit.py record NAME EXIT_CODE LOG OUT.xml   one test case from a command's exit code and log
   junit.py summary DIR                        count every test case under DIR (gtest, rostest,
                                               pytest, lint files; not rostest's per-node rosunit-*), print
+                                              the reliability cases among them and
                                               'tests: N passed, N failed, N skipped', exit 1 on failures
 """
 import pathlib
@@ -13,6 +14,20 @@ import xml.etree.ElementTree as ET
 
 # ANSI colour codes and other control characters are not allowed in XML text.
 NOT_XML = re.compile(r'\x1b\[[0-9;]*[A-Za-z]|[\x00-\x08\x0b\x0c\x0e-\x1f]')
+
+# Reliability cases (issue 8) are found by name: a test case whose gtest suite, pytest file,
+# rostest test-name or own name holds one of these words counts in that category.
+RELIABILITY = (('bad inputs', (('bad', 'input'), ('fuzz',))), ('faults', (('fault',),)),
+               ('malformed files', (('malformed',),)))
+WORD = re.compile(r'[A-Z]?[a-z0-9]+|[A-Z]+(?![a-z])')
+
+
+def holds_words(text, phrase):
+    """Whether ``phrase`` (lower-case words) occurs in ``text`` (snake_case or CamelCase names),
+    each word at least as a word's beginning: ('fault',) is in 'FaultsTried', not in 'defaults'."""
+    words = [w.lower() for w in WORD.findall(text)]
+    return any(all(words[i + k].startswith(p) for k, p in enumerate(phrase))
+               for i in range(len(words) - len(phrase) + 1))
 
 
 def record(name, exit_code, log_path, out_path):
@@ -24,6 +39,26 @@ def record(name, exit_code, log_path, out_path):
     out = pathlib.Path(out_path)
     out.parent.mkdir(parents=True, exist_ok=True)
     ET.ElementTree(suite).write(out, encoding='utf-8', xml_declaration=True)
+
+
+def reliability_counts(results_dir):
+    """{category: number of test cases} over the result files. A rostest counts by the cases of its
+    node's own report (rosunit-*), which has one case per bad input or fault tried."""
+    counts = {category: 0 for category, _ in RELIABILITY}
+    for path in pathlib.Path(results_dir).rglob('*.xml'):
+        if path.name.startswith('rostest-'):
+            continue
+        try:
+            cases = list(ET.parse(path).getroot().iter('testcase'))
+        except ET.ParseError:
+            continue  # counted as a failure by summary()
+        for case in cases:
+            text = f"{path.stem} {case.get('classname', '')} {case.get('name', '')}"
+            for category, phrases in RELIABILITY:
+                if any(holds_words(text, phrase) for phrase in phrases):
+                    counts[category] += 1
+                    break
+    return counts
 
 
 def summary(results_dir):
@@ -51,6 +86,8 @@ def summary(results_dir):
     if passed + failed == 0:
         print('tests: no test case ran')
         return 1
+    counts = reliability_counts(results_dir)
+    print('reliability: ' + ', '.join(f'{n} {category}' for category, n in counts.items()) + ' tried')
     print(f'tests: {passed} passed, {failed} failed, {skipped} skipped')
     return 1 if failed else 0
 

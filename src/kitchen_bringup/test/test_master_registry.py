@@ -187,7 +187,7 @@ def publishers_of(master, topic):
     return [nodes for name, nodes in publishers if name == topic]
 
 
-def test_a_new_subscriber_finds_a_running_publisher_after_the_master_restarts(ros_env):
+def test_fault_master_restart_a_new_subscriber_finds_the_running_publisher(ros_env):
     port, env, start = ros_env
     master = ServerProxy(env["ROS_MASTER_URI"])
     first_master = start("rosmaster", "--core", "-p", str(port))

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """rostest: the dispatcher fuses three cameras, survives one stopping, and takes it back."""
+import sys
 import threading
 import unittest
 
@@ -77,4 +78,4 @@ class DispatcherDropoutTest(unittest.TestCase):
 
 if __name__ == '__main__':
     rospy.init_node('dispatcher_dropout_test')
-    rostest.rosrun('kitchen_dispatcher', 'dispatcher_dropout', DispatcherDropoutTest)
+    rostest.rosrun('kitchen_dispatcher', 'fault_camera_dropout', DispatcherDropoutTest, sys.argv)

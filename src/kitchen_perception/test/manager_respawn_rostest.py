@@ -69,4 +69,4 @@ class ManagerRespawn(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rostest.rosrun('kitchen_perception', 'manager_respawn', ManagerRespawn, sys.argv)
+    rostest.rosrun('kitchen_perception', 'fault_manager_respawn', ManagerRespawn, sys.argv)
