@@ -19,6 +19,9 @@
       <remap from="rgb/image_rect_color" to="image_color_rect"/>
       <remap from="depth_registered/image_rect" to="image_depth"/>
       <remap from="depth_registered/points" to="points"/>
+      <!-- depth, colour and camera info share their stamps: exact pairing, which (unlike the
+           approximate one) does not lose the first frames when a looping bag sends time back -->
+      <param name="exact_sync" value="true"/>
     </node>
   </group>
 </launch>
