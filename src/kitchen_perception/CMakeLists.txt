@@ -8,9 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  diagnostic_updater
   dynamic_reconfigure
   geometry_msgs
+  kitchen_diagnostics
   kitchen_msgs
   message_filters
   nodelet
@@ -38,7 +38,7 @@ generate_dynamic_reconfigure_options(
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS diagnostic_updater dynamic_reconfigure geometry_msgs kitchen_msgs message_filters nodelet
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs message_filters nodelet
                  pcl_conversions pcl_ros roscpp sensor_msgs visualization_msgs
   DEPENDS EIGEN3 OpenCV PCL
 )

@@ -13,10 +13,10 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
-  <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
+  <depend>kitchen_diagnostics</depend>
   <depend>kitchen_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>

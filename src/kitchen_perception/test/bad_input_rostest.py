@@ -3,22 +3,21 @@
 dropped by the calibration stage with its /diagnostics status naming the problem (stamps that
 go back or repeat are no error), the manager must stay up, and the next good cloud must come
 out of object segmentation as usual."""
+import functools
 import sys
-import time
-import unittest
 
 import numpy as np
 import rospy
 import rostest
-from diagnostic_msgs.msg import DiagnosticArray
+from kitchen_diagnostics import testing
+from kitchen_diagnostics.testing import XYZ, BadInputCase, InputStatus, now, short_data, wait_for_subscribers
 from kitchen_msgs.msg import ObjectArray
-from sensor_msgs.msg import PointCloud2, PointField
+from sensor_msgs.msg import PointCloud2
 
 CAMERA = 'badcam'
 FRAME = CAMERA + '_rgb_optical_frame'
 WIDTH, HEIGHT, FOCAL = 160, 120, 140.0
-XYZ = [PointField(n, 4 * i, PointField.FLOAT32, 1) for i, n in enumerate('xyz')]
-XYZRGB = XYZ + [PointField('rgb', 12, PointField.FLOAT32, 1)]
+cloud = functools.partial(testing.cloud, frame=FRAME)
 
 
 def scene_points(width=WIDTH, height=HEIGHT):
@@ -37,64 +36,35 @@ def scene_points(width=WIDTH, height=HEIGHT):
     return points
 
 
-def cloud(points, stamp, fields=XYZRGB, frame=FRAME, organized=True):
-    height, width = (points.shape[0], points.shape[1]) if organized else (1, points.shape[0] * points.shape[1])
-    data = np.ascontiguousarray(points[..., :len(fields)]).tobytes()
-    msg = PointCloud2(height=height, width=width, fields=fields, is_bigendian=False, point_step=4 * len(fields),
-                      row_step=4 * len(fields) * width, data=data, is_dense=False)
-    msg.header.stamp, msg.header.frame_id = stamp, frame
-    return msg
+class BadInput(BadInputCase):
+    GOOD_TIMEOUT_S = 20.0  # the first frames run ICP
+    RETRY_S = 2.0
 
-
-def now():
-    """The current time in whole microseconds: PCL stamps keep no more, so outputs carry this."""
-    t = rospy.Time.now()
-    return rospy.Time(t.secs, t.nsecs // 1000 * 1000)
-
-
-def corrupt(msg):
-    msg.data = msg.data[:len(msg.data) // 2]
-    return msg
-
-
-class BadInput(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('bad_input_test')
-        cls.outputs, cls.warnings = [], []
+        cls.outputs = []
         rospy.Subscriber('/%s/object_segmentation/objects' % CAMERA, ObjectArray,
                          lambda msg: cls.outputs.append(msg.header.stamp))
-        # The calibration stage's status names its last dropped frame (and WARNs in the second it happens).
-        rospy.Subscriber('/diagnostics', DiagnosticArray, lambda msg: cls.warnings.extend(
-            v.value for s in msg.status if 'calibration' in s.name for v in s.values if v.key == 'last dropped frame'))
-        cls.pub = rospy.Publisher('/%s/sd/points' % CAMERA, PointCloud2, queue_size=1, latch=False)
-        deadline = time.time() + 30
-        while cls.pub.get_num_connections() == 0 and time.time() < deadline:
-            time.sleep(0.1)
+        # The calibration stage's status names its last dropped frame.
+        cls.status = InputStatus('calibration: processing')
+        cls.pub = rospy.Publisher('/%s/sd/points' % CAMERA, PointCloud2, queue_size=5)
+        wait_for_subscribers(cls.pub)
         cls.points = scene_points()
-        cls.last_good = None
-        cls.send_good(cls)  # the pipeline is up (and ICP/tf settled) before the first bad frame
 
-    def send_good(self):
-        stamp = now()
+    def publish_good(self, stamp):
         self.pub.publish(cloud(self.points, stamp))
-        deadline = time.time() + 10
-        while stamp not in self.outputs and time.time() < deadline:
-            time.sleep(0.05)
-        self.last_good = stamp
+
+    def processed(self, stamp):
+        """The frame came out of object segmentation."""
         return stamp in self.outputs
 
     def check(self, bad, expected_warning=None):
-        del self.warnings[:]
         self.pub.publish(bad)
-        time.sleep(0.3)
         if expected_warning:
-            deadline = time.time() + 4
-            while not any(expected_warning in w for w in self.warnings) and time.time() < deadline:
-                time.sleep(0.1)
-            self.assertTrue(any(expected_warning in w for w in self.warnings),
-                            'no /diagnostics warning with %r: %s' % (expected_warning, self.warnings))
-        self.assertTrue(self.send_good(), 'the good frame after the bad one was not processed')
+            self.expect_dropped(expected_warning)
+        else:
+            self.assert_recovers()
 
     def test_empty_cloud(self):
         self.check(cloud(np.zeros((0, 0, 4), np.float32), now()), 'empty')
@@ -115,7 +85,7 @@ class BadInput(unittest.TestCase):
         self.check(cloud(self.points, now(), frame='nowhere_frame'), 'nowhere_frame')
 
     def test_corrupt_cloud_data_shorter_than_its_size(self):
-        self.check(corrupt(cloud(self.points, now())), 'corrupt')
+        self.check(short_data(cloud(self.points, now())), 'corrupt')
 
     def test_stamp_going_backwards(self):
         self.check(cloud(self.points, self.last_good - rospy.Duration(5.0)))

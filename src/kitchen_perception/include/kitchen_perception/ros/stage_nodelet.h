@@ -6,8 +6,8 @@
 
 #include "kitchen_perception/types.h"
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
+#include <kitchen_diagnostics/input_health.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
@@ -109,15 +109,12 @@ protected:
     }
     catch (const std::exception& e)
     {
-      NODELET_ERROR_THROTTLE(5, "%s: frame dropped: %s", getName().c_str(), e.what());
-      std::lock_guard<std::mutex> lock(stats_mutex_);
-      ++dropped_;
-      last_error_ = e.what();
+      health_->rejected(e.what());
       return;
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    health_->accepted();
     std::lock_guard<std::mutex> lock(stats_mutex_);
-    ++frames_;
     durations_.push_back(ms);
     if (durations_.size() > 100)
       durations_.pop_front();
@@ -141,33 +138,19 @@ private:
       reconfigured(config);
     });
 
-    updater_ = std::make_shared<diagnostic_updater::Updater>(nh_, pnh_, getName());
-    updater_->setHardwareID(getName());
-    updater_->add("processing", this, &StageNodelet::diagnose);
-    // force_update: update() waits for the next period in ROS time, which a looping bag sets back.
-    diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->force_update(); });
+    health_ = std::make_unique<kitchen_diagnostics::InputHealth>(nh_, pnh_, getName(), "processing",
+                                                                 [this](kitchen_diagnostics::InputHealth::Status& status) { addTimings(status); });
 
     setup();
   }
 
-  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  void addTimings(kitchen_diagnostics::InputHealth::Status& status)
   {
     std::lock_guard<std::mutex> lock(stats_mutex_);
     std::vector<double> sorted(durations_.begin(), durations_.end());
     std::sort(sorted.begin(), sorted.end());
     const double mean = sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
     const double p95 = sorted.empty() ? 0.0 : sorted[static_cast<std::size_t>(0.95 * (sorted.size() - 1))];
-    if (dropped_ > reported_dropped_)
-      status.summaryf(diagnostic_updater::DiagnosticStatusWrapper::WARN, "%lu frames dropped: %s",
-                      dropped_ - reported_dropped_, last_error_.c_str());
-    else if (frames_ == 0)
-      status.summary(diagnostic_updater::DiagnosticStatusWrapper::WARN, "no frame yet");
-    else
-      status.summary(diagnostic_updater::DiagnosticStatusWrapper::OK, "ok");
-    reported_dropped_ = dropped_;
-    status.add("frames", frames_);
-    status.add("dropped frames", dropped_);
-    status.add("last dropped frame", last_error_.empty() ? "none" : last_error_);
     status.add("mean time per frame [ms] (last 100)", mean);
     status.add("p95 time per frame [ms] (last 100)", p95);
   }
@@ -176,16 +159,13 @@ private:
   mutable boost::recursive_mutex config_mutex_;
   Config config_;
   std::shared_ptr<dynamic_reconfigure::Server<Config>> server_;
-  std::shared_ptr<diagnostic_updater::Updater> updater_;
-  ros::Timer diagnostics_timer_;
   ros::Subscriber single_;
   std::vector<std::shared_ptr<void>> subscribers_;
   std::shared_ptr<void> sync_;
 
-  std::mutex stats_mutex_;
+  std::mutex stats_mutex_;  ///< guards durations_ (frames and the diagnostics timer)
   std::deque<double> durations_;
-  unsigned long frames_ = 0, dropped_ = 0, reported_dropped_ = 0;
-  std::string last_error_;
+  std::unique_ptr<kitchen_diagnostics::InputHealth> health_;  ///< declared last: its timer reads durations_
 };
 
 }  // namespace kitchen_perception

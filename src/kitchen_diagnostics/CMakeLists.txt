@@ -1,0 +1,14 @@
+cmake_minimum_required(VERSION 3.10)
+project(kitchen_diagnostics)
+
+find_package(catkin REQUIRED COMPONENTS diagnostic_updater roscpp)
+
+# kitchen_diagnostics (rospy InputHealth) and kitchen_diagnostics.testing (bad-input builders).
+catkin_python_setup()
+
+catkin_package(
+  INCLUDE_DIRS include
+  CATKIN_DEPENDS diagnostic_updater roscpp
+)
+
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
