@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
+  <depend>kitchen_diagnostics</depend>
   <depend>kitchen_msgs</depend>
   <depend>message_filters</depend>
   <depend>nav_msgs</depend>
@@ -18,6 +19,7 @@
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
 </package>

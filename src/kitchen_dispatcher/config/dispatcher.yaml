@@ -3,6 +3,7 @@ cameras: [cam1, cam2, cam3]      # camera pipelines to fuse (1-4); topics <camer
 world_frame: world
 slop: 0.05                       # ApproximateTime: max stamp spread inside one fused frame, s
 queue_size: 10
+max_objects: 100                 # a camera frame with more objects is dropped (and reported in /diagnostics)
 camera_timeout: 0.5              # a camera silent this long is left out until it sends again, s
 fusion:
   min_iou: 0.2                   # same object when world boxes overlap this much...

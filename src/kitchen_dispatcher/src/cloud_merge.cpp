@@ -2,8 +2,6 @@
 
 namespace kitchen_dispatcher
 {
-namespace
-{
 bool sameLayout(const sensor_msgs::PointCloud2& a, const sensor_msgs::PointCloud2& b)
 {
   if (a.point_step != b.point_step || a.is_bigendian != b.is_bigendian || a.fields.size() != b.fields.size())
@@ -16,7 +14,15 @@ bool sameLayout(const sensor_msgs::PointCloud2& a, const sensor_msgs::PointCloud
   }
   return true;
 }
-}  // namespace
+
+std::string cloudDataProblem(const sensor_msgs::PointCloud2& cloud)
+{
+  // Rows may be padded (row_step > width * point_step): only the points themselves are copied.
+  if (cloud.row_step < cloud.width * cloud.point_step || cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height)
+    return std::to_string(cloud.data.size()) + " bytes of data for " + std::to_string(static_cast<std::size_t>(cloud.width) * cloud.height) +
+           " points of " + std::to_string(cloud.point_step) + " bytes";
+  return "";
+}
 
 bool concatenateClouds(const std::vector<const sensor_msgs::PointCloud2*>& clouds, sensor_msgs::PointCloud2& out,
                        std::string* error)
@@ -30,11 +36,10 @@ bool concatenateClouds(const std::vector<const sensor_msgs::PointCloud2*>& cloud
   for (const sensor_msgs::PointCloud2* cloud : clouds)
   {
     const std::size_t count = static_cast<std::size_t>(cloud->width) * cloud->height;
-    // Rows may be padded (row_step > width * point_step): only the points themselves are copied.
-    if (cloud->row_step < cloud->width * cloud->point_step || cloud->data.size() < cloud->row_step * cloud->height)
+    const std::string problem = cloudDataProblem(*cloud);
+    if (!problem.empty())
     {
-      *error = "cloud in frame '" + cloud->header.frame_id + "' has " + std::to_string(cloud->data.size()) +
-               " bytes of data for " + std::to_string(count) + " points of " + std::to_string(cloud->point_step) + " bytes";
+      *error = "cloud in frame '" + cloud->header.frame_id + "' has " + problem;
       return false;
     }
     if (!sameLayout(*cloud, *clouds.front()))

@@ -1,7 +1,9 @@
 // kitchen_dispatcher node: pairs the object arrays of 1-4 camera pipelines with
 // message_filters ApproximateTime, fuses them in the world frame and publishes
 // /kitchen/objects, box and name markers, the table occupancy and (while subscribed)
-// every live camera's object points as one cloud. A camera that
+// every live camera's object points as one cloud. Bad input (too many objects, non-finite
+// poses or sizes, frames without a transform, unusable object points) is left out and
+// reported in /diagnostics ("<node>: input"). A camera that
 // stops for longer than ~camera_timeout is dropped from the synchronizer (and
 // taken back when it returns), because ApproximateTime stalls on a silent input.
 // Threading: one spinner thread runs every callback (subscriber status callbacks
@@ -9,9 +11,11 @@
 
 #include "kitchen_dispatcher/camera_watchdog.h"
 #include "kitchen_dispatcher/cloud_merge.h"
+#include "kitchen_dispatcher/input_check.h"
 #include "kitchen_dispatcher/object_fusion.h"
 #include "kitchen_dispatcher/table_occupancy.h"
 
+#include <kitchen_diagnostics/input_health.h>
 #include <kitchen_msgs/ObjectArray.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
@@ -103,22 +107,26 @@ std::unique_ptr<Pairing> makePairing(const std::vector<ObjectSubscriber*>& in, i
   }
 }
 
-ObjectObservation toObservation(const kitchen_msgs::Object& object, const Eigen::Isometry3d& to_world, const std::string& camera)
+/// The object as received, in its camera's frame (checked before it is moved to the world).
+ObjectObservation toObservation(const kitchen_msgs::Object& object, const std::string& camera)
 {
   ObjectObservation observation;
   observation.label = object.label;
   observation.label_confidence = object.label_confidence;
   observation.shape = object.shape;
   observation.shape_confidence = object.shape_confidence;
-  Eigen::Isometry3d pose;
-  tf2::fromMsg(object.pose, pose);
-  pose = to_world * pose;
-  observation.centre = pose.translation();
-  observation.orientation = Eigen::Quaterniond(pose.rotation());
+  tf2::fromMsg(object.pose.position, observation.centre);
+  tf2::fromMsg(object.pose.orientation, observation.orientation);
   observation.dimensions = Eigen::Vector3d(object.dimensions.x, object.dimensions.y, object.dimensions.z);
   observation.point_count = object.point_count;
   observation.cameras = object.cameras.empty() ? std::vector<std::string>{ camera } : object.cameras;
   return observation;
+}
+
+void moveToWorld(ObjectObservation& observation, const Eigen::Isometry3d& to_world)
+{
+  observation.centre = to_world * observation.centre;
+  observation.orientation = Eigen::Quaterniond(to_world.rotation()) * observation.orientation.normalized();
 }
 
 kitchen_msgs::Object toMessage(const ObjectObservation& observation)
@@ -199,6 +207,7 @@ public:
     pnh.param<std::string>("world_frame", world_frame_, "world");
     pnh.param("queue_size", queue_size_, 10);
     pnh.param("slop", slop_, 0.05);
+    pnh.param("max_objects", max_objects_, 100);
     camera_timeout_ = pnh.param("camera_timeout", 0.5);
     FusionParams fusion;
     pnh.param("fusion/min_iou", fusion.min_iou, fusion.min_iou);
@@ -212,6 +221,7 @@ public:
     pnh.param("occupancy/height", grid.height, 40);
     pnh.param("occupancy/table_height", table_height_, 0.90);
     occupancy_ = std::make_unique<TableOccupancy>(grid, readZones(pnh), pnh.param("occupancy/margin", 0.01));
+    health_ = std::make_unique<kitchen_diagnostics::InputHealth>(nh_, pnh, ros::this_node::getName(), "input");
     watchdog_ = std::make_unique<CameraWatchdog>(cameras_.size(), camera_timeout_, ros::Time::now().toSec());
 
     objects_pub_ = nh_.advertise<ObjectArray>("kitchen/objects", 10);
@@ -286,7 +296,8 @@ private:
     rebuildPairing();
   }
 
-  bool toWorld(const std_msgs::Header& header, Eigen::Isometry3d& transform)
+  /// False, with the reason in `problem`, when tf has no transform from the header's frame.
+  bool toWorld(const std_msgs::Header& header, Eigen::Isometry3d& transform, std::string& problem)
   {
     if (header.frame_id.empty() || header.frame_id == world_frame_)
     {
@@ -300,8 +311,7 @@ private:
     }
     catch (const tf2::TransformException& error)
     {
-      ROS_ERROR_THROTTLE(5, "dropping objects in frame '%s': no transform to '%s' (%s)", header.frame_id.c_str(), world_frame_.c_str(),
-                         error.what());
+      problem = "frame '" + header.frame_id + "' has no transform to '" + world_frame_ + "' (" + error.what() + ")";
       return false;
     }
   }
@@ -310,30 +320,55 @@ private:
   {
     std::vector<std::vector<ObjectObservation>> per_camera;
     ros::Time newest;
+    std::string problems;  // what was left out of this fused frame, for /diagnostics
+    const auto leftOut = [&problems](const std::string& what) { problems += (problems.empty() ? "" : "; ") + what; };
     for (std::size_t i = 0; i < frames.size(); ++i)
     {
       const std::string& camera = cameras_[live_[i]];
+      std::string problem = frameProblem(frames[i]->objects.size(), static_cast<std::size_t>(max_objects_));
       Eigen::Isometry3d to_world;
-      if (!toWorld(frames[i]->header, to_world))
+      if (!problem.empty() || !toWorld(frames[i]->header, to_world, problem))
+      {
+        leftOut("objects of " + camera + " dropped: " + problem);
         continue;
+      }
       newest = std::max(newest, frames[i]->header.stamp);
       std::vector<ObjectObservation> observations;
-      for (const kitchen_msgs::Object& object : frames[i]->objects)
-        observations.push_back(toObservation(object, to_world, camera));
+      for (std::size_t k = 0; k < frames[i]->objects.size(); ++k)
+      {
+        ObjectObservation observation = toObservation(frames[i]->objects[k], camera);
+        problem = observationProblem(observation);
+        if (!problem.empty())
+        {
+          leftOut("object " + std::to_string(k) + " ('" + observation.label + "') of " + camera + " dropped: " + problem);
+          continue;
+        }
+        moveToWorld(observation, to_world);
+        observations.push_back(std::move(observation));
+      }
       per_camera.push_back(std::move(observations));
     }
-    if (per_camera.empty())
-      return;
+    if (!per_camera.empty())
+      publish(per_camera, newest, leftOut);
+    if (problems.empty())
+      health_->accepted();
+    else
+      health_->rejected(problems);
+  }
+
+  template <class LeftOut>
+  void publish(const std::vector<std::vector<ObjectObservation>>& per_camera, const ros::Time& stamp, const LeftOut& leftOut)
+  {
     const std::vector<ObjectObservation> fused = fusion_.fuse(per_camera);
 
     auto output = boost::make_shared<ObjectArray>();
-    output->header.stamp = newest;
+    output->header.stamp = stamp;
     output->header.frame_id = world_frame_;
     for (const ObjectObservation& object : fused)
       output->objects.push_back(toMessage(object));
     publishMarkers(*output);
     publishOccupancy(output->header, fused);
-    publishPoints(output->header);
+    publishPoints(output->header, leftOut);
     objects_pub_.publish(output);
   }
 
@@ -355,19 +390,31 @@ private:
   }
 
   /// Every live camera's latest object points, in the world frame, as one cloud.
-  void publishPoints(const std_msgs::Header& header)
+  template <class LeftOut>
+  void publishPoints(const std_msgs::Header& header, const LeftOut& leftOut)
   {
     if (points_subs_.empty())
       return;
     std::vector<const sensor_msgs::PointCloud2*> clouds;
+    std::string first_camera;
     for (std::size_t camera : live_)
     {
       const sensor_msgs::PointCloud2::ConstPtr& cloud = latest_points_[camera];
-      if (cloud && cloud->header.frame_id == world_frame_)
+      if (!cloud)
+        continue;
+      const std::string left_out = "object points of " + cameras_[camera] + " left out of kitchen/object_points: ";
+      const std::string problem = cloudDataProblem(*cloud);
+      if (cloud->header.frame_id != world_frame_)
+        leftOut(left_out + "they are in frame '" + cloud->header.frame_id + "', not '" + world_frame_ + "'");
+      else if (!problem.empty())
+        leftOut(left_out + "corrupt cloud, " + problem);
+      else if (!clouds.empty() && !sameLayout(*cloud, *clouds.front()))
+        leftOut(left_out + "their point fields differ from those of " + first_camera);
+      else
+      {
         clouds.push_back(cloud.get());
-      else if (cloud)
-        ROS_ERROR_THROTTLE(5, "object points of %s are in frame '%s', not '%s': left out of kitchen/object_points", cameras_[camera].c_str(),
-                           cloud->header.frame_id.c_str(), world_frame_.c_str());
+        first_camera = clouds.size() == 1 ? cameras_[camera] : first_camera;
+      }
     }
     if (clouds.empty())
       return;
@@ -375,7 +422,7 @@ private:
     std::string error;
     if (!concatenateClouds(clouds, *merged, &error))
     {
-      ROS_ERROR_THROTTLE(5, "kitchen/object_points not published: %s", error.c_str());
+      leftOut("kitchen/object_points not published: " + error);
       return;
     }
     merged->header = header;
@@ -475,11 +522,13 @@ private:
   std::string world_frame_;
   int queue_size_ = 10;
   double slop_ = 0.05;
+  int max_objects_ = 100;  // per camera frame: fusion compares every pair of objects
   double camera_timeout_ = 0.5;
   double table_height_ = 0.75;
   ObjectFusion fusion_;
   std::unique_ptr<TableOccupancy> occupancy_;
   std::unique_ptr<CameraWatchdog> watchdog_;
+  std::unique_ptr<kitchen_diagnostics::InputHealth> health_;
   std::vector<std::unique_ptr<ObjectSubscriber>> subscribers_;
   std::vector<std::size_t> live_;
   std::unique_ptr<Pairing> pairing_;

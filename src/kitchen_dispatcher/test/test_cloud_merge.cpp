@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
+using kitchen_dispatcher::cloudDataProblem;
 using kitchen_dispatcher::concatenateClouds;
+using kitchen_dispatcher::sameLayout;
 
 namespace
 {
@@ -59,4 +61,20 @@ TEST(CloudMerge, RefusesMismatchedLayoutsAndShortData)
   EXPECT_NE(error.find("bytes"), std::string::npos);
   EXPECT_FALSE(concatenateClouds({}, out, &error));
   EXPECT_EQ(out.width, 0u);  // unchanged
+}
+
+TEST(CloudMerge, CloudDataProblemNamesShortData)
+{
+  EXPECT_EQ(cloudDataProblem(cloud(2, 1, 0.f)), "");
+  sensor_msgs::PointCloud2 short_data = cloud(2, 1, 0.f);
+  short_data.data.resize(5);
+  EXPECT_EQ(cloudDataProblem(short_data), "5 bytes of data for 2 points of " + std::to_string(short_data.point_step) + " bytes");
+}
+
+TEST(CloudMerge, SameLayoutComparesFieldsNotSizes)
+{
+  EXPECT_TRUE(sameLayout(cloud(2, 1, 0.f), cloud(5, 3, 1.f)));
+  sensor_msgs::PointCloud2 other_fields = cloud(2, 1, 0.f);
+  other_fields.fields.pop_back();
+  EXPECT_FALSE(sameLayout(cloud(2, 1, 0.f), other_fields));
 }
