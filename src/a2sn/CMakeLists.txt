@@ -17,4 +17,5 @@ install(DIRECTORY config data graphs launch
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/action_recognition_coffee.test)
+  add_rostest(test/bad_input.test)
 endif()

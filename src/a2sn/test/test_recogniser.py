@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 
+from coffee_task import coffee_frames
 from conftest import MASTER_SEQUENCES
 from a2sn.errors import A2SNError
 from a2sn.events import EventExtractor, Observation
@@ -10,24 +11,6 @@ from a2sn.recogniser import Recogniser, load_graphs
 @pytest.fixture(scope="module")
 def built():
     return load_graphs(master_sequences=MASTER_SEQUENCES, train=5, seed=0)
-
-
-def coffee_frames():
-    """A coffee task as the perception sees it, 2 frames per second: mug, coffee, milk,
-    sugar brought in, then coffee, milk and sugar each lifted and put back."""
-    home = {"mug": (0.1, 0.0, 0.8), "nescafe": (0.3, 0.0, 0.8), "milk": (0.5, 0.0, 0.8), "sugar": (0.7, 0.0, 0.8)}
-    frames = []
-    on_table = []
-    for label in ("mug", "nescafe", "milk", "sugar"):
-        on_table.append(label)
-        frames += [{l: home[l] for l in on_table}] * 10
-    for label in ("nescafe", "milk", "sugar"):
-        x, y, z = home[label]
-        for k in range(16):
-            lifted = dict(frames[-1])
-            lifted[label] = (x, y + 0.1, z + 0.1) if k < 10 else (x, y, z)
-            frames.append(lifted)
-    return frames
 
 
 def test_recogniser_recognises_a_coffee_task_before_it_ends(built):
@@ -102,3 +85,34 @@ def test_recogniser_runs_nearest_matching_from_a_graph_directory(tmp_path, built
         if i % 2 == 1:
             states.append(rec.tick())
     assert {s.recognised for s in states if s.recognised} == {"coffee"}
+
+
+def run_coffee(rec, start_s):
+    """The coffee task from ``start_s`` on, 2 frames and 1 tick per second; returns its states."""
+    states = []
+    for i, frame in enumerate(coffee_frames()):
+        stamp = start_s + i * 0.5
+        rec.observe(stamp, [Observation(l, p) for l, p in frame.items()])
+        if i % 2 == 1:
+            states.append(rec.tick(stamp))
+    return states
+
+
+def test_input_lost_for_30_s_expires_events_withholds_recognition_and_recovers(built):
+    graphs, params = built
+    extractor = EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}, lost_s=2.0)
+    rec = Recogniser(graphs, extractor, **params)
+    before = run_coffee(rec, 0.0)
+    assert before[-1].recognised == "coffee" and not before[-1].stale
+    last_frame = (len(coffee_frames()) - 1) * 0.5
+    silence = [rec.tick(last_frame + k) for k in range(1, 31)]  # 30 s without a frame
+    assert rec.input_age(last_frame + 30) == 30
+    assert all(s.events for s in silence[:2]) and all(not s.events for s in silence[2:]), "objects expire after lost_s"
+    assert [s.recognised for s in silence[2:]] == [""] * 28, "recognised from objects nobody sees"
+    assert all(s.stale and s.confidence == 0.0 for s in silence[2:])
+    # The activation only decays, so without the withholding coffee would still be claimed.
+    assert max(silence[-1].relative_values) >= params["alpha"] and max(silence[2].max_values) >= params["beta"]
+    after = run_coffee(rec, last_frame + 31)
+    assert not any(s.stale for s in after)
+    assert "coffee" in [s.recognised for s in after], "no recognition once the objects are back"
+    assert {s.recognised for s in after} <= {"", "coffee"}

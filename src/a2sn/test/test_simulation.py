@@ -55,6 +55,18 @@ def test_periodic_worker_ticks_at_its_rate_and_stops_at_once():
     assert 10 <= len(ticks) <= 40
 
 
+def test_periodic_worker_keeps_its_rate_on_a_clock_ten_times_faster_than_real_time():
+    """rosbag play -r 10: 1 Hz of simulated time is 10 ticks per real second."""
+    start = time.monotonic()
+    ticks = []
+    fast = lambda: 10.0 * (time.monotonic() - start)  # noqa: E731
+    worker = PeriodicWorker(1.0, lambda: ticks.append(fast()), clock=fast, max_wait_s=0.01).start()
+    time.sleep(1.0)
+    worker.stop()
+    assert 8 <= len(ticks) <= 11
+    assert max(b - a for a, b in zip(ticks, ticks[1:])) < 1.5
+
+
 def test_periodic_worker_honours_the_injected_shutdown_check():
     calls = []
     worker = PeriodicWorker(200.0, lambda: calls.append(1), is_shutdown=lambda: len(calls) >= 3).start()

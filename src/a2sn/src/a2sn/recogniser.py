@@ -5,6 +5,11 @@ each frame of objects, the pool thread calls ``tick`` at the fixed rate, and the
 plotter thread reads ``history``. They meet only under ``_lock`` (held briefly: the event
 extractor, the latest events, the history) and in the pool's own lock, so a slow plot
 never delays a tick.
+
+When no frame has come for longer than the extractor's ``lost_s`` (the perception stopped),
+every object is lost and the recognition is withheld: the graphs' activation only decays
+without input, and its ratios (the decision) do not change, so the last action would
+otherwise be claimed for tens of seconds from objects nobody sees any more.
 """
 import os
 import threading
@@ -33,6 +38,7 @@ class RecognitionState:
     elapsed: float
     events: list
     event_names: list
+    stale: bool = False  # no objects for longer than lost_s: nothing is recognised
 
 
 def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_params=False, **overrides):
@@ -75,11 +81,13 @@ class Recogniser:
         self.runner = BatchRunner(pool, self.dt, alpha, beta, period, max_batch_age_s, min_utility)
         self._lock = threading.Lock()
         self._events = []
+        self._last_observed = None  # stamp of the last frame observed
         self._history = deque(maxlen=max(1, int(history_s / self.dt)))
 
     def observe(self, stamp, observations):
         """Input thread: one frame of objects; returns the active events."""
         with self._lock:  # the extractor is shared with tick (expire)
+            self._last_observed = stamp
             self._events = self.extractor.update(stamp, observations)
             return list(self._events)
 
@@ -88,28 +96,39 @@ class Recogniser:
         with self._lock:
             self.extractor.reset()
             self._events = []
+            self._last_observed = None
             self.runner.reset()
             self._history.clear()
 
+    def input_age(self, now):
+        """Seconds from the last frame observed to ``now``; None before the first frame."""
+        with self._lock:
+            return None if self._last_observed is None else now - self._last_observed
+
     def tick(self, now=None):
         """Pool thread: one update at the fixed rate; returns what to publish. With ``now``
-        (the clock of the observation stamps), objects unseen for too long are dropped."""
+        (the clock of the observation stamps), objects unseen for too long are dropped and,
+        without any frame for that long, nothing is recognised."""
         with self._lock:
+            stale = False
             if now is not None:
                 self._events = self.extractor.expire(now)
+                stale = self._last_observed is not None and now - self._last_observed > self.extractor.lost_s
             events = list(self._events)
         decision = self.runner.tick(events)
         values = self.runner.values[self.runner.reported]
         rv = relative_values(values)
         with self._lock:
             self._history.append((self.runner.time, values.copy()))
+        if stale:
+            decision = NONE
         recognised = self.actions[decision] if decision != NONE else ""
         return RecognitionState(
             actions=list(self.actions), max_values=[float(v) for v in values],
             relative_values=[float(r) for r in rv], recognised=recognised,
             confidence=float(rv[decision]) if decision != NONE else 0.0,
             elapsed=float(self.runner.ages[self.runner.reported]),
-            events=events, event_names=[self.objects.event_name(e) for e in events])
+            events=events, event_names=[self.objects.event_name(e) for e in events], stale=stale)
 
     def history(self):
         """Plotter thread: (times (n,), max values (n, actions)) of the recent ticks."""

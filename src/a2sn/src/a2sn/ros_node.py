@@ -9,24 +9,28 @@ Topics (relative, remapped in launch/action_recognition.launch):
   objects  kitchen_msgs/ObjectArray  in   objects on the table, z axis up
   events   kitchen_msgs/EventArray   out  active events, at ~rate
   action   kitchen_msgs/ActionState  out  scores and the recognised action, at ~rate
+  /diagnostics  "action_recognition: input": frames taken and dropped (a2sn.input_check
+                decides), the last problem, the age of the last objects
 Parameters: see launch/action_recognition.launch.
 """
 import os
 import sys
 
+import genpy
 import rospy
+from diagnostic_msgs.msg import DiagnosticStatus
+from kitchen_diagnostics.input_health import InputHealth
 from kitchen_msgs.msg import ActionState, EventArray, ObjectArray
 
 from .errors import A2SNError
 from .events import EventExtractor, Observation
+from .input_check import InputCheck
 from .recogniser import Recogniser, load_graphs
 from .simulation import PeriodicWorker
 
+SIM_CLOCK_POLL_S = 0.01  # real seconds between looks at a simulated clock, which may run fast (rosbag play -r 4)
 EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region",
                 "support_z", "support_m")
-
-
-TIME_JUMP_S = 1.0  # object stamps this far behind the last ones mean the input started over
 
 
 def _param(name, default=None):
@@ -61,36 +65,66 @@ class ActionRecognitionNode:
                                      max_batch_age_s=float(_param("max_batch_age_s", 120.0)), **params)
         self.rate_hz = params["rate_hz"]
         self.frame_id = ""
-        self.last_stamp = -float("inf")
+        self.input_check = InputCheck(frame_id=_param("frame_id", "world") or "",
+                                      max_objects=int(_param("max_objects", 300)))
+        self.health = InputHealth("input", self.diagnose_staleness)
         self.events_pub = rospy.Publisher("events", EventArray, queue_size=10)
         self.action_pub = rospy.Publisher("action", ActionState, queue_size=10)
         self.pool_worker = PeriodicWorker(self.rate_hz, self.on_tick, rospy.is_shutdown, rospy.get_time,
-                                          name="a2sn-pool")
+                                          name="a2sn-pool",
+                                          max_wait_s=SIM_CLOCK_POLL_S if rospy.get_param("/use_sim_time", False) else None)
         self.plot_dir = _param("plot_dir")
         self.plot_worker = None
         if self.plot_dir:
             os.makedirs(self.plot_dir, exist_ok=True)
             self.plot_worker = PeriodicWorker(float(_param("plot_rate_hz", 0.2)), self.on_plot, rospy.is_shutdown,
                                               name="a2sn-plotter")
-        # Subscribe last: a callback may come at once and needs everything above.
-        self.subscriber = rospy.Subscriber("objects", ObjectArray, self.on_objects, queue_size=10)
+        # Subscribe last: a callback may come at once and needs everything above. Raw bytes, deserialized
+        # in on_raw_objects: rospy drops a publisher's connection for good on a message it cannot deserialize.
+        self.subscriber = rospy.Subscriber("objects", rospy.AnyMsg, self.on_raw_objects, queue_size=10)
         rospy.loginfo("action_recognition: %d graphs (%s), alpha %g, beta %g, decay %g, %g Hz",
                       len(graphs), ", ".join(self.recogniser.actions), params["alpha"], params["beta"],
                       params["decay"], self.rate_hz)
 
+    def on_raw_objects(self, raw):
+        """Subscriber thread: the serialized message -> on_objects, or reported when it is no ObjectArray."""
+        sent_type = raw._connection_header.get("type")
+        if sent_type != ObjectArray._type:
+            self.health.rejected("objects of type %s, not %s" % (sent_type, ObjectArray._type))
+            return
+        try:
+            msg = ObjectArray().deserialize(raw._buff)
+        except genpy.DeserializationError as e:
+            self.health.rejected("corrupt %s message (%d bytes): %s" % (ObjectArray._type, len(raw._buff), e))
+            return
+        self.on_objects(msg)
+
     def on_objects(self, msg):
         """Subscriber thread: one frame of objects -> events (kept for the next tick)."""
         stamp = msg.header.stamp.to_sec()
-        if stamp < self.last_stamp - TIME_JUMP_S:
-            # A bag that loops or a restarted simulation: what was seen belongs to another run.
-            rospy.logwarn("action_recognition: objects went back %.1f s in time (input restarted?): "
-                          "recognition starts over", self.last_stamp - stamp)
-            self.recogniser.reset()
-        self.last_stamp = stamp
-        self.frame_id = msg.header.frame_id
         observations = [Observation(o.label, (o.pose.position.x, o.pose.position.y, o.pose.position.z),
                                     o.label_confidence, _box_bottom(o)) for o in msg.objects]
-        self.recogniser.observe(stamp, observations)
+        last_stamp = self.input_check.last_stamp
+        verdict = self.input_check.check(stamp, msg.header.frame_id, observations)
+        if verdict.restart:
+            # A bag that loops or a restarted simulation: what was seen belongs to another run.
+            rospy.logwarn("action_recognition: objects went back %.1f s in time (input restarted?): "
+                          "recognition starts over", last_stamp - stamp)
+            self.recogniser.reset()
+        if verdict.observations is not None:
+            self.frame_id = msg.header.frame_id
+            self.recogniser.observe(stamp, verdict.observations)
+        if verdict.problems:
+            self.health.rejected("; ".join(verdict.problems))
+        else:
+            self.health.accepted()
+
+    def diagnose_staleness(self, status):
+        """Diagnostics thread: how old the last objects are; WARN while nothing is recognised for want of them."""
+        age = self.recogniser.input_age(rospy.get_time())
+        status.add("seconds since the last objects", "none yet" if age is None else "%.1f" % age)
+        if age is not None and age > self.recogniser.extractor.lost_s:
+            status.mergeSummary(DiagnosticStatus.WARN, "no objects for %.1f s: nothing recognised" % age)
 
     def on_tick(self):
         """Pool thread: one A2SN update, then publish the events and the action state."""
@@ -123,6 +157,7 @@ class ActionRecognitionNode:
 
     def stop(self):
         self.subscriber.unregister()
+        self.health.shutdown()
         for worker in (self.pool_worker, self.plot_worker):
             if worker:
                 worker.stop(timeout=2.0)

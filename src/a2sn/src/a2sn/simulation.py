@@ -41,13 +41,17 @@ class PeriodicWorker:
     It sleeps on a threading.Condition, so ``stop()`` wakes it at once; ticks keep to the
     rate's schedule (a late tick is not made up for by bunching the following ones).
     ``is_shutdown`` and ``clock`` are injected (rospy.is_shutdown and rospy.get_time in the
-    node, so that ticks follow simulated time), keeping this module ROS-free.
+    node, so that ticks follow simulated time), keeping this module ROS-free. It waits at
+    most ``max_wait_s`` of real time between looks at the clock (default: one period), so a
+    simulated clock running faster than real time (``rosbag play -r 4``) needs a smaller one.
     """
 
-    def __init__(self, rate_hz, work, is_shutdown=lambda: False, clock=time.monotonic, name="a2sn-worker"):
+    def __init__(self, rate_hz, work, is_shutdown=lambda: False, clock=time.monotonic, name="a2sn-worker",
+                 max_wait_s=None):
         if not rate_hz > 0:
             raise ValueError("rate must be > 0")
         self.period = 1.0 / rate_hz
+        self.max_wait_s = self.period if max_wait_s is None else max_wait_s
         self._work = work
         self._is_shutdown = is_shutdown
         self._clock = clock
@@ -83,8 +87,8 @@ class PeriodicWorker:
                         break
                     if remaining > 2 * self.period:  # the clock went back (a bag restarted)
                         next_time = self._clock() + self.period
-                    # Wake at least once a period: a simulated clock may run at any speed.
-                    self._condition.wait(min(remaining, self.period))
+                    # Wake at least every max_wait_s: a simulated clock may run at any speed.
+                    self._condition.wait(min(remaining, self.max_wait_s))
                 if self._stopped or self._is_shutdown():
                     return
             self._work()
