@@ -4,13 +4,13 @@ project(kitchen_rgbd)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS nodelet pluginlib roscpp sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS nodelet pluginlib roscpp sensor_msgs
+  CATKIN_DEPENDS kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs
   DEPENDS OpenCV
 )
 
@@ -36,4 +36,5 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} GTest::gtest_main)
   find_package(rostest REQUIRED)
   add_rostest(test/decode_camera.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
 endif()

@@ -7,12 +7,14 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>kitchen_diagnostics</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>libopencv-dev</depend>
   <exec_depend>depth_image_proc</exec_depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-opencv</test_depend>
   <test_depend>rospy</test_depend>

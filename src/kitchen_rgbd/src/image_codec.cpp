@@ -55,7 +55,7 @@ std::string rawEncodingOf(const std::string& format)
   return trimmed(format.substr(0, separator));
 }
 
-DecodedImage decodeCompressed(const std::vector<uint8_t>& data, const std::string& format)
+DecodedImage decodeCompressed(const std::vector<uint8_t>& data, const std::string& format, std::size_t max_pixels)
 {
   if (data.empty())
     throw DecodeError("compressed image has no data");
@@ -63,6 +63,9 @@ DecodedImage decodeCompressed(const std::vector<uint8_t>& data, const std::strin
   result.image = cv::imdecode(data, cv::IMREAD_UNCHANGED);
   if (result.image.empty())
     throw DecodeError("compressed image (format '" + format + "', " + std::to_string(data.size()) + " bytes) cannot be decoded");
+  if (result.image.total() > max_pixels)
+    throw DecodeError("decoded image " + std::to_string(result.image.cols) + "x" + std::to_string(result.image.rows) +
+                      " is larger than the limit of " + std::to_string(max_pixels) + " pixels");
   const std::string named = rawEncodingOf(format);
   const int named_type = pixelTypeOf(named);
   if (named_type >= 0 && named_type != result.image.type())

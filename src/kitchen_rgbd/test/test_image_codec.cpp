@@ -53,6 +53,20 @@ TEST_F(ImageCodecTest, RgbNameStillGivesBgrPixels)
   EXPECT_EQ(decodeCompressed(encoded(colour, ".png"), "rgb8; png compressed").encoding, "bgr8");
 }
 
+TEST_F(ImageCodecTest, ImageOverThePixelLimitIsRejected)
+{
+  EXPECT_EQ(decodeCompressed(encoded(depth, ".png"), "16UC1; png compressed", 512 * 424).image.total(), 512u * 424u);
+  try
+  {
+    decodeCompressed(encoded(depth, ".png"), "16UC1; png compressed", 512 * 424 - 1);
+    FAIL() << "no DecodeError";
+  }
+  catch (const DecodeError& error)
+  {
+    EXPECT_STREQ(error.what(), "decoded image 512x424 is larger than the limit of 217087 pixels");
+  }
+}
+
 TEST_F(ImageCodecTest, EmptyPayloadIsRejected)
 {
   EXPECT_THROW(decodeCompressed({}, "16UC1; png compressed"), DecodeError);

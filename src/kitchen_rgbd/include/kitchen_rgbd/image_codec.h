@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,8 +37,10 @@ std::string rawEncodingOf(const std::string& format);
 /**
  * Decodes one payload. The result's encoding is the one the format names when
  * it matches the decoded pixel type, else the natural one of that type
- * (16UC1, mono8, bgr8, bgra8). Throws DecodeError for empty or undecodable data
- * and for a format whose encoding contradicts the decoded pixels.
+ * (16UC1, mono8, bgr8, bgra8). Throws DecodeError for empty or undecodable data,
+ * for a format whose encoding contradicts the decoded pixels and for an image of
+ * more than `max_pixels` pixels.
  */
-DecodedImage decodeCompressed(const std::vector<uint8_t>& data, const std::string& format);
+DecodedImage decodeCompressed(const std::vector<uint8_t>& data, const std::string& format,
+                              std::size_t max_pixels = std::numeric_limits<std::size_t>::max());
 }  // namespace kitchen_rgbd
