@@ -9,6 +9,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
+  kitchen_diagnostics
   kitchen_msgs
   kitchen_perception
   kitchen_rgbd
@@ -34,7 +35,7 @@ generate_dynamic_reconfigure_options(cfg/ObjectRecognition.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS dynamic_reconfigure kitchen_msgs nodelet roscpp sensor_msgs
+  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics kitchen_msgs nodelet roscpp sensor_msgs
   DEPENDS EIGEN3 OpenCV PCL
 )
 
@@ -99,4 +100,5 @@ if(CATKIN_ENABLE_TESTING)
     TRAIN_RECOGNISER="$<TARGET_FILE:train_recogniser>")
   find_package(rostest REQUIRED)
   add_rostest(test/object_recognition.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
+  add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()

@@ -17,6 +17,7 @@
 
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
+  <depend>kitchen_diagnostics</depend>
   <depend>kitchen_msgs</depend>
   <depend>kitchen_perception</depend>
   <depend>kitchen_rgbd</depend>
@@ -39,6 +40,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>

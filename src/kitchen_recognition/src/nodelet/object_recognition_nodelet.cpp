@@ -2,7 +2,10 @@
 // §10.6, Table 10.9). ~cloud (organized PointCloud2) and ~objects
 // (ObjectArray with indices into it) are paired by exact stamp; ~output is
 // the same ObjectArray with label, label_confidence, shape and
-// shape_confidence filled.
+// shape_confidence filled. Frames that cannot be recognised (an empty or
+// unorganized cloud, no transform, a repeated stamp) are dropped, objects that
+// cannot (indices outside the cloud, too few finite points) are marked unknown;
+// both are reported in /diagnostics ("<nodelet>: input").
 #include "kitchen_recognition/recogniser.h"
 #include "kitchen_recognition/temporal_smoothing.h"
 
@@ -10,6 +13,7 @@
 #include <kitchen_recognition/ObjectRecognitionConfig.h>
 
 #include <dynamic_reconfigure/server.h>
+#include <kitchen_diagnostics/input_health.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
@@ -46,6 +50,7 @@ private:
   {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     queue_size_ = pnh.param("queue_size", 5);
+    health_ = std::make_unique<kitchen_diagnostics::InputHealth>(getNodeHandle(), pnh, getName(), "input");
 
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, getNodeHandle());
@@ -110,8 +115,8 @@ private:
     config_ = config;
   }
 
-  /// Up vector and camera position in the cloud's frame, false (reported) when tf has none.
-  bool geometry(const std_msgs::Header& header, Eigen::Vector3f& up, Eigen::Vector3f& viewpoint)
+  /// Up vector and camera position in the cloud's frame; false, with the reason in `problem`, when tf has none.
+  bool geometry(const std_msgs::Header& header, Eigen::Vector3f& up, Eigen::Vector3f& viewpoint, std::string& problem)
   {
     try
     {
@@ -134,8 +139,7 @@ private:
     }
     catch (const tf2::TransformException& e)
     {
-      NODELET_ERROR_THROTTLE(5, "no transform for the cloud frame '%s', frame dropped: %s", header.frame_id.c_str(),
-                             e.what());
+      problem = "no transform for the cloud frame '" + header.frame_id + "', frame dropped: " + e.what();
       return false;
     }
     return true;
@@ -147,16 +151,27 @@ private:
     std::lock_guard<std::mutex> lock(process_mutex_);
     if (!recogniser_)
     {
-      NODELET_ERROR_THROTTLE(5, "no recognition model loaded (see model_dir and method), frame dropped");
+      health_->rejected("no recognition model loaded (see model_dir and method), frame dropped");
+      return;
+    }
+    if (cloud_msg->empty())
+    {
+      health_->rejected("the cloud is empty, frame dropped");
       return;
     }
     if (cloud_msg->height < 2)
     {
-      NODELET_ERROR_THROTTLE(5, "the cloud is not organized (%u x %u), frame dropped", cloud_msg->width,
-                             cloud_msg->height);
+      health_->rejected("the cloud is not organized (" + std::to_string(cloud_msg->width) + " x " +
+                        std::to_string(cloud_msg->height) + "), frame dropped");
       return;
     }
     const std_msgs::Header header = pcl_conversions::fromPCL(cloud_msg->header);
+    if (header.stamp == last_stamp_)
+    {
+      // A repeated frame would count twice in the smoother's tracks.
+      health_->rejected("stamp " + std::to_string(header.stamp.toSec()) + " repeats the last frame's, frame dropped");
+      return;
+    }
     if (header.stamp + ros::Duration(1.0) < last_stamp_)
     {
       // A looping bag or a restarted simulation: the transforms and tracks kept are of the future.
@@ -167,8 +182,12 @@ private:
     }
     last_stamp_ = header.stamp;
     Eigen::Vector3f up, viewpoint;
-    if (!geometry(header, up, viewpoint))
+    std::string problems;
+    if (!geometry(header, up, viewpoint, problems))
+    {
+      health_->rejected(problems);
       return;
+    }
     const Cloud& cloud = *cloud_msg;
 
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(*objects_msg));
@@ -188,7 +207,7 @@ private:
       }
       catch (const InputError& e)
       {
-        NODELET_ERROR_THROTTLE(5, "object %zu not recognised: %s", i, e.what());
+        problems += (problems.empty() ? "object " : "; object ") + std::to_string(i) + " not recognised: " + e.what();
         object.label = kUnknownLabel;
         object.label_confidence = 0.f;
         object.shape = kitchen_msgs::Object::SHAPE_UNKNOWN;
@@ -206,9 +225,14 @@ private:
       object.shape_confidence = results[k].shape_confidence;
     }
     publisher_.publish(output);
+    if (problems.empty())
+      health_->accepted();
+    else
+      health_->rejected(problems);
   }
 
   int queue_size_ = 5;
+  std::unique_ptr<kitchen_diagnostics::InputHealth> health_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   ros::Time last_stamp_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
