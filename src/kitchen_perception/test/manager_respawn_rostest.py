@@ -16,7 +16,9 @@ import rostest
 from kitchen_msgs.msg import ObjectArray
 from sensor_msgs.msg import PointCloud2
 
-from bad_input_rostest import CAMERA, cloud, now, scene_points
+from kitchen_diagnostics.testing import now, wait_until
+
+from bad_input_rostest import CAMERA, cloud, scene_points
 
 MANAGER = '/%s_manager' % CAMERA
 RECOVERY_S = 60.0
@@ -47,21 +49,16 @@ class ManagerRespawn(unittest.TestCase):
                 time.sleep(0.2)
         threading.Thread(target=publish_at_5_hz, daemon=True).start()
 
-    def wait_for_output_after(self, start, timeout):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            if any(t > start for t in self.outputs):
-                return True
-            time.sleep(0.2)
-        return False
+    def output_after(self, start, timeout_s):
+        return wait_until(lambda: any(t > start for t in self.outputs), timeout_s)
 
     def test_objects_come_again_after_the_manager_is_killed(self):
-        self.assertTrue(self.wait_for_output_after(0, 60), 'the pipeline never produced objects')
+        self.assertTrue(self.output_after(0, 60), 'the pipeline never produced objects')
         old_pid = manager_pid()
         self.assertIsNotNone(old_pid, 'no pid of %s' % MANAGER)
         os.kill(old_pid, signal.SIGKILL)
         killed = time.time()
-        self.assertTrue(self.wait_for_output_after(killed + 1.0, RECOVERY_S),
+        self.assertTrue(self.output_after(killed + 1.0, RECOVERY_S),
                         'no objects within %.0f s of killing %s' % (RECOVERY_S, MANAGER))
         new_pid = manager_pid()
         self.assertNotIn(new_pid, (None, old_pid), 'objects came, but not from a new manager process')
