@@ -51,6 +51,11 @@ def _add_run_options(p):
                    help="minimum-value threshold, > 0 (default %g, the thesis's)" % THESIS_BETA)
     g.add_argument("--train-params", action="store_true",
                    help="learn alpha, beta and the edge weights from the training sequences only")
+    g.add_argument("--train-confusion", metavar="FILE",
+                   help="perception known at training time: graphs also built from copies of the training "
+                        "sequences with this confusion matrix applied (the tests stay as they are)")
+    g.add_argument("--train-copies", type=int, default=20,
+                   help="perceived copies per training sequence for --train-confusion (default 20)")
     g.add_argument("--decay", type=float, default=None, help="decay factor per tick (default %g)" % DEFAULT_DECAY)
     g.add_argument("--rate", type=float, default=None, help="update rate in Hz (default %g)" % DEFAULT_RATE_HZ)
     _add_matching_options(p)
@@ -115,7 +120,8 @@ def _settings(args, defaults=None):
     return Settings(alpha=pick(args.alpha, "alpha", THESIS_ALPHA), beta=pick(args.beta, "beta", THESIS_BETA),
                     decay=pick(args.decay, "decay", DEFAULT_DECAY),
                     rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params,
-                    matching=_matching(args, defaults))
+                    matching=_matching(args, defaults), train_confusion=getattr(args, "train_confusion", None),
+                    train_copies=getattr(args, "train_copies", 20))
 
 
 def _write_json(path, doc):

@@ -35,6 +35,10 @@ class Settings:
     rate_hz: float = DEFAULT_RATE_HZ
     train_params: bool = False
     matching: object = None  # None: the thesis's exact states; engine.NearestMatching: nearest states
+    # Perception model known at training time: graphs are built from the training sequences
+    # plus ``train_copies`` copies of each with this confusion matrix applied (never the tests).
+    train_confusion: str = None
+    train_copies: int = 20
 
     def __post_init__(self):
         check_parameters(self.alpha, self.beta)
@@ -46,8 +50,22 @@ class Settings:
         return 1.0 / self.rate_hz
 
 
-def fit(train_by_action, objects, settings, validation=None, progress=None):
-    """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta."""
+def perceived_training(train_by_action, objects, settings, rng):
+    """The training sequences plus, with ``settings.train_confusion``, ``train_copies`` copies
+    of each as the perception would report them (its confusion matrix applied, from ``rng``):
+    the graphs then hold the states a confused perception passes through, and the edge
+    weights (event specificity) are those of the perceived events."""
+    if not settings.train_confusion:
+        return train_by_action
+    noise = NoiseSettings(confusion_path=settings.train_confusion).build(objects, _all(train_by_action))
+    return {action: seqs + [noise.apply(s, rng) for s in seqs for _ in range(settings.train_copies)]
+            for action, seqs in train_by_action.items()}
+
+
+def fit(train_by_action, objects, settings, validation=None, progress=None, rng=None):
+    """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta.
+    ``rng`` draws the perceived training copies of ``settings.train_confusion``."""
+    train_by_action = perceived_training(train_by_action, objects, settings, rng)
     if settings.train_params:
         params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
                        matching=settings.matching)
@@ -112,8 +130,8 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
     if n_train < 1 or (settings.train_params and n_validation < 1):
         raise A2SNError("--train and --validation must be >= 1")
     objects, generators = load_master_sequences(path)
-    train_rng, test_rng, validation_rng, stream_rng, noise_rng, validation_noise_rng = (
-        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(6))
+    train_rng, test_rng, validation_rng, stream_rng, noise_rng, validation_noise_rng, perception_rng = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(7))
     train_by_action = generate_sequences(generators, n_train, train_rng, hold_present)
     validation = None
     if settings.train_params:
@@ -121,7 +139,7 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
         if validation_noise is not None:
             noise = validation_noise.build(objects, _all(train_by_action))
             validation = noise.apply_all(validation, validation_noise_rng)
-    graphs, params = fit(train_by_action, objects, settings, validation, progress)
+    graphs, params = fit(train_by_action, objects, settings, validation, progress, perception_rng)
     return MasterRun(objects, generators, train_by_action, graphs, params, test_rng, stream_rng, noise_rng)
 
 
@@ -164,7 +182,7 @@ def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None)
     made noisy first; returns the runs, the actions, the parameters and the noisy tests."""
     train_by_action = group_by_action(train_seqs)
     tests = noise.build(objects, train_seqs).apply_all(tests, rng)
-    graphs, params = fit(train_by_action, objects, settings, None, progress)
+    graphs, params = fit(train_by_action, objects, settings, None, progress, rng)
     actions = [g.action for g in graphs]
     traces, decisions = run_a2sn(graphs, tests, params["alpha"], params["beta"], settings)
     bayes = NaiveBayes(train_by_action)
