@@ -157,7 +157,7 @@ def cmd_build(args):
         g.export(os.path.join(out, "%s.yaml" % g.action))
     save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
                     settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
-                    matching=matching_to_dict(settings.matching))
+                    matching=matching_to_dict(settings.matching), **evaluation.training_perception(settings))
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))

@@ -41,6 +41,8 @@ class Settings:
     train_copies: int = 20
 
     def __post_init__(self):
+        if self.train_copies < 1:
+            raise A2SNError("--train-copies must be >= 1")
         check_parameters(self.alpha, self.beta)
         check_decay(self.decay)
         check_rate(self.rate_hz)
@@ -65,6 +67,10 @@ def perceived_training(train_by_action, objects, settings, rng):
 def fit(train_by_action, objects, settings, validation=None, progress=None, rng=None):
     """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta.
     ``rng`` draws the perceived training copies of ``settings.train_confusion``."""
+    if settings.train_confusion and settings.train_params and validation is None:
+        # Leave-one-out would hold a sequence out but keep its perceived copies in the graphs.
+        raise A2SNError("--train-confusion with --train-params needs generated validation sequences "
+                        "(--master-sequences)")
     train_by_action = perceived_training(train_by_action, objects, settings, rng)
     if settings.train_params:
         params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
@@ -92,10 +98,18 @@ def _score(traces, decisions, tests, actions, settings):
     return evaluate_runs(traces, decisions, labels, durations, settings.dt, actions)
 
 
+def training_perception(settings):
+    """How the graphs saw the perception, for the JSON and decision.yaml (information only:
+    the graphs already hold it)."""
+    if not settings.train_confusion:
+        return {}
+    return {"train_confusion": settings.train_confusion, "train_copies": settings.train_copies}
+
+
 def _parameters(params, settings):
-    out = {"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
-           "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
-           "matching": matching_to_dict(settings.matching)}
+    out = dict({"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
+                "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
+                "matching": matching_to_dict(settings.matching)}, **training_perception(settings))
     if settings.train_params:
         out["training"] = {k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")}
     return out
@@ -125,7 +139,9 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
     Training, test, validation, stream sequences, the test noise and the validation noise
     come from six independent random streams of ``seed`` (numpy SeedSequence.spawn):
     training never sees a test sequence. ``validation_noise`` (a NoiseSettings) makes the
-    validation sequences noisy, so that alpha, beta and gamma are chosen for that perception.
+    validation sequences noisy, so that alpha, beta and gamma are chosen for that perception;
+    without it ``settings.train_confusion`` is that perception (the validation sequences are
+    perceived as the graphs' training copies are).
     """
     if n_train < 1 or (settings.train_params and n_validation < 1):
         raise A2SNError("--train and --validation must be >= 1")
@@ -134,6 +150,8 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
         np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(7))
     train_by_action = generate_sequences(generators, n_train, train_rng, hold_present)
     validation = None
+    if validation_noise is None and settings.train_confusion:
+        validation_noise = NoiseSettings(confusion_path=settings.train_confusion)
     if settings.train_params:
         validation = _all(generate_sequences(generators, n_validation, validation_rng, hold_present))
         if validation_noise is not None:
@@ -246,7 +264,7 @@ def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     # Trained parameters differ per fold ("folds"); the top-level values are their medians.
     result.update({k: float(np.median([f[k] for f in folds])) for k in ("alpha", "beta", "gamma")},
                   decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params,
-                  matching=matching_to_dict(settings.matching))
+                  matching=matching_to_dict(settings.matching), **training_perception(settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, all_actions, settings), name="naive Bayes")
     result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds, noise=noise.describe(), seed=seed)
     return result
