@@ -4,6 +4,7 @@ import subprocess
 import sys
 
 import pytest
+import yaml
 
 from conftest import MASTER_SEQUENCES, PACKAGE, shared_data
 from a2sn.cli import main
@@ -205,3 +206,18 @@ def test_build_records_nearest_matching_for_the_node(tmp_path):
     from a2sn.recogniser import load_graphs
     _, params = load_graphs(graphs_dir=str(out))
     assert params["matching"].missing_penalty == 0.25
+
+
+def test_fixed_gamma_and_likelihood_weights_are_recorded_by_build(tmp_path):
+    csv, out = _tiny_csv(tmp_path), tmp_path / "g"
+    assert main(["--no-progress", "build", "--sequences", str(csv), "--event-weights", "likelihood",
+                 "--gamma", "1", "--matching", "nearest", "--out", str(out)]) == 0
+    doc = yaml.safe_load((out / "decision.yaml").read_text())
+    assert doc["gamma"] == 1.0 and doc["event_weights"] == "likelihood"
+    weights = {e["weight"] for e in yaml.safe_load((out / "tea.yaml").read_text())["edges"]}
+    assert max(weights) > 1.0  # teabag events are tea's own
+
+
+def test_train_params_with_fixed_gamma_is_refused(capsys):
+    assert main(["evaluate", "--master-sequences", MASTER_SEQUENCES, "--train-params", "--gamma", "1"]) == 2
+    assert "do not give --alpha/--beta/--gamma" in capsys.readouterr().err

@@ -5,7 +5,7 @@ from conftest import sequence
 from a2sn.decision import NONE, decide_trace
 from a2sn.errors import A2SNError
 from a2sn.objects import KitchenObjects
-from a2sn.training import build_graphs, event_specificity, search_decision, train
+from a2sn.training import build_graphs, event_specificity, likelihood_bases, search_decision, train
 
 OBJECTS = KitchenObjects(["a", "b", "c", "d", "mug"])
 TRAIN = {"x": [sequence([51, 11, 12], "x", held=True), sequence([11, 51, 12], "x", held=True)],
@@ -53,3 +53,21 @@ def test_leave_one_out_needs_two_sequences_of_an_action():
 def test_validation_of_an_untrained_action_is_rejected():
     with pytest.raises(A2SNError, match="untrained"):
         train(TRAIN, OBJECTS, 0.9, 1.0, validation=[sequence([31], action="z")])
+
+
+def test_likelihood_weights_grow_with_how_often_an_event_recurs_in_one_action_only():
+    train = {"x": [sequence([51, 11, 11, 11], "x"), sequence([51, 11, 12], "x")],
+             "y": [sequence([51, 21, 12], "y"), sequence([21, 51, 22], "y")]}
+    bases = likelihood_bases(train)
+    assert bases["x"][11] > 2.0  # 11 recurs in x and never occurs in y
+    assert bases["x"][12] == bases["x"][51] == 1.0  # no more likely in x than in y
+    x, _ = build_graphs(train, OBJECTS, gamma=2.0, event_weights="likelihood")
+    weights = {d["trigger"]: d["weight"] for _, _, d in x.graph.edges(data=True)}
+    assert weights[11] == pytest.approx(bases["x"][11] ** 2) and weights[51] == pytest.approx(1.0)
+
+
+def test_likelihood_weights_differ_from_specificity_on_repeated_events():
+    # specificity counts a sequence once however often the event recurs in it
+    train = {"x": [sequence([51, 11, 11, 11], "x")], "y": [sequence([51, 11, 21], "y")]}
+    assert event_specificity(train)["x"][11] == pytest.approx(0.5)
+    assert likelihood_bases(train)["x"][11] > 1.0

@@ -6,3 +6,4 @@ gamma: 0.0
 trained: false
 matching:
   mode: exact
+event_weights: specificity

@@ -6,3 +6,4 @@ gamma: 6.0
 trained: true
 matching:
   mode: exact
+event_weights: specificity

@@ -18,6 +18,7 @@ from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BET
 from .graph import load_graph_dir
 from .kscgr import convert_to_csv
 from .noise import NoiseSettings
+from .training import EVENT_WEIGHTS
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
@@ -56,6 +57,11 @@ def _add_run_options(p):
                         "sequences with this confusion matrix applied (the tests stay as they are)")
     g.add_argument("--train-copies", type=int, default=20,
                    help="perceived copies per training sequence for --train-confusion (default 20)")
+    g.add_argument("--event-weights", choices=sorted(EVENT_WEIGHTS), default="specificity",
+                   help="base of the learned edge weights: specificity, K P(action|event) (default); likelihood, "
+                        "1 + the naive Bayes log-likelihood ratio of the event (counts)")
+    g.add_argument("--gamma", type=float, default=None,
+                   help="edge weight exponent without --train-params (default 0: the thesis's uniform weights)")
     g.add_argument("--decay", type=float, default=None, help="decay factor per tick (default %g)" % DEFAULT_DECAY)
     g.add_argument("--rate", type=float, default=None, help="update rate in Hz (default %g)" % DEFAULT_RATE_HZ)
     _add_matching_options(p)
@@ -112,8 +118,8 @@ def _add_generation_options(p):
 def _settings(args, defaults=None):
     defaults = defaults or {}
     train_params = getattr(args, "train_params", False)
-    if train_params and (args.alpha is not None or args.beta is not None):
-        raise A2SNError("--train-params learns alpha and beta: do not give --alpha/--beta with it")
+    if train_params and (args.alpha is not None or args.beta is not None or getattr(args, "gamma", None) is not None):
+        raise A2SNError("--train-params learns alpha, beta and gamma: do not give --alpha/--beta/--gamma with it")
 
     def pick(value, key, default):
         return value if value is not None else defaults.get(key, default)
@@ -121,7 +127,8 @@ def _settings(args, defaults=None):
                     decay=pick(args.decay, "decay", DEFAULT_DECAY),
                     rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params,
                     matching=_matching(args, defaults), train_confusion=getattr(args, "train_confusion", None),
-                    train_copies=getattr(args, "train_copies", 20))
+                    train_copies=getattr(args, "train_copies", 20),
+                    event_weights=getattr(args, "event_weights", "specificity"), gamma=getattr(args, "gamma", None) or 0.0)
 
 
 def _write_json(path, doc):

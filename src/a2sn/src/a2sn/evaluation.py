@@ -17,7 +17,7 @@ from .noise import NoiseSettings
 from .sequences import (generate_sequences, generate_tests, group_by_action, load_labelled_sequences,
                         load_master_sequences)
 from .simulation import run_sequences
-from .training import build_graphs, train
+from .training import EVENT_WEIGHTS, build_graphs, train
 
 THESIS_ALPHA, THESIS_BETA = 5.0, 10.0
 DEFAULT_DECAY, DEFAULT_RATE_HZ = 0.9, 1.0
@@ -39,10 +39,17 @@ class Settings:
     # plus ``train_copies`` copies of each with this confusion matrix applied (never the tests).
     train_confusion: str = None
     train_copies: int = 20
+    event_weights: str = "specificity"  # the base of the edge weights, a key of training.EVENT_WEIGHTS
+    gamma: float = 0.0  # edge weight exponent when not trained (0: the thesis's uniform weights)
 
     def __post_init__(self):
         if self.train_copies < 1:
             raise A2SNError("--train-copies must be >= 1")
+        if self.event_weights not in EVENT_WEIGHTS:
+            raise A2SNError("event weights must be one of %s" % ", ".join(EVENT_WEIGHTS))
+        if isinstance(self.gamma, bool) or not isinstance(self.gamma, (int, float)) \
+                or not 0.0 <= self.gamma < float("inf"):
+            raise A2SNError("gamma must be a number >= 0, got %r" % (self.gamma,))
         check_parameters(self.alpha, self.beta)
         check_decay(self.decay)
         check_rate(self.rate_hz)
@@ -74,10 +81,10 @@ def fit(train_by_action, objects, settings, validation=None, progress=None, rng=
     train_by_action = perceived_training(train_by_action, objects, settings, rng)
     if settings.train_params:
         params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
-                       matching=settings.matching)
+                       matching=settings.matching, event_weights=settings.event_weights)
     else:
-        params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": 0.0}
-    return build_graphs(train_by_action, objects, params["gamma"]), params
+        params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": settings.gamma}
+    return build_graphs(train_by_action, objects, params["gamma"], settings.event_weights), params
 
 
 def run_a2sn(graphs, tests, alpha, beta, settings, progress=None):
@@ -99,11 +106,12 @@ def _score(traces, decisions, tests, actions, settings):
 
 
 def training_perception(settings):
-    """How the graphs saw the perception, for the JSON and decision.yaml (information only:
-    the graphs already hold it)."""
-    if not settings.train_confusion:
-        return {}
-    return {"train_confusion": settings.train_confusion, "train_copies": settings.train_copies}
+    """How the graphs were weighted and saw the perception, for the JSON and decision.yaml
+    (information only: the graphs already hold it)."""
+    perception = {"event_weights": settings.event_weights}
+    if settings.train_confusion:
+        perception.update(train_confusion=settings.train_confusion, train_copies=settings.train_copies)
+    return perception
 
 
 def _parameters(params, settings):

@@ -7,6 +7,11 @@ Learned parameters
   sequences in which e occurs. An event all actions share keeps weight 1, an event only g
   has gets K ** gamma: activation then flows faster through the events that tell actions
   apart. ``gamma = 0`` is the thesis's uniform weight 1.
+  With ``event_weights="likelihood"`` the base K * P(g | e) becomes
+  ``1 + max(0, log P(e | g) - mean over the other actions h of log P(e | h))``, P(e | g)
+  the naive Bayes baseline's multinomial onset probabilities (counts, Laplace smoothing):
+  an event that recurs in g's recordings but is rare elsewhere weighs more, as in naive
+  Bayes; an event no more likely in g than elsewhere keeps 1.
 - alpha, beta of the decision function (external).
 
 Objective (the thesis's three objectives, §12.4.1, in one number), maximised over a grid
@@ -27,6 +32,7 @@ from collections import Counter
 
 import numpy as np
 
+from .baseline import NaiveBayes
 from .decision import NONE, best_and_relative
 from .engine import Pool
 from .errors import A2SNError
@@ -51,21 +57,44 @@ def event_specificity(train_by_action):
     return {a: {e: f / total[e] for e, f in counts.items()} for a, counts in freq.items()}
 
 
-def set_edge_weights(graphs, specificity, gamma):
-    """Set every edge weight of ``graphs`` from the specificity of its trigger."""
-    k = len(graphs)
+def likelihood_bases(train_by_action):
+    """{action: {event: 1 + max(0, log-likelihood ratio)}} (module docstring, "likelihood")."""
+    bayes = NaiveBayes(train_by_action)
+    events = {e for seqs in train_by_action.values() for s in seqs for e in s.onsets()}
+    bases = {a: {} for a in bayes.actions}
+    for e in events:
+        log_p = bayes.log_likelihood(e)
+        for i, action in enumerate(bayes.actions):
+            others = np.delete(log_p, i)
+            ratio = log_p[i] - others.mean() if others.size else 0.0
+            bases[action][e] = 1.0 + max(0.0, float(ratio))
+    return bases
+
+
+def specificity_bases(train_by_action):
+    """{action: {event: K * P(action | event)}} (module docstring)."""
+    k = len(train_by_action)
+    return {a: {e: k * p for e, p in spec.items()} for a, spec in event_specificity(train_by_action).items()}
+
+
+EVENT_WEIGHTS = {"specificity": specificity_bases, "likelihood": likelihood_bases}
+
+
+def set_edge_weights(graphs, bases, gamma):
+    """Every edge weight of ``graphs``: the base of its trigger in its action, ** gamma."""
     for g in graphs:
-        spec = specificity.get(g.action, {})
+        base = bases.get(g.action, {})
         for _, _, data in g.graph.edges(data=True):
-            data["weight"] = float((k * spec.get(data["trigger"], 1.0 / k)) ** gamma)
+            data["weight"] = float(base.get(data["trigger"], 1.0) ** gamma)
 
 
-def build_graphs(train_by_action, objects, gamma=0.0):
-    """One ended graph per action, merged from its training sequences, weights for ``gamma``."""
+def build_graphs(train_by_action, objects, gamma=0.0, event_weights="specificity"):
+    """One ended graph per action, merged from its training sequences, weights for ``gamma``
+    from the ``event_weights`` rule (a key of EVENT_WEIGHTS)."""
     graphs = [A2SNGraph.from_sequences(seqs, action, objects.names)
               for action, seqs in sorted(train_by_action.items())]
     if gamma:
-        set_edge_weights(graphs, event_specificity(train_by_action), gamma)
+        set_edge_weights(graphs, EVENT_WEIGHTS[event_weights](train_by_action), gamma)
     return graphs
 
 
@@ -116,11 +145,12 @@ def _median_cod(decisions, traces, labels):
         return float(np.median(np.where(other > 0, own / other, np.inf)))
 
 
-def validation_traces(train_by_action, objects, gamma, decay, dt, validation=None, matching=None):
+def validation_traces(train_by_action, objects, gamma, decay, dt, validation=None, matching=None,
+                      event_weights="specificity"):
     """Traces, labels (graph indices) and durations of the validation runs (module docstring)."""
     actions = sorted(train_by_action)
     if validation is not None:
-        pool = Pool(build_graphs(train_by_action, objects, gamma), decay, matching=matching)
+        pool = Pool(build_graphs(train_by_action, objects, gamma, event_weights), decay, matching=matching)
         runs = [(pool, seq) for seq in validation]
     else:
         runs = []
@@ -130,7 +160,8 @@ def validation_traces(train_by_action, objects, gamma, decay, dt, validation=Non
                 continue
             for i, held_out in enumerate(seqs):
                 reduced = dict(train_by_action, **{action: seqs[:i] + seqs[i + 1:]})
-                runs.append((Pool(build_graphs(reduced, objects, gamma), decay, matching=matching), held_out))
+                graphs = build_graphs(reduced, objects, gamma, event_weights)
+                runs.append((Pool(graphs, decay, matching=matching), held_out))
         if not runs:
             raise A2SNError("leave-one-out training needs at least 2 training sequences of an action")
     traces = [run_sequences(pool, [seq], dt)[0] for pool, seq in runs]
@@ -139,15 +170,17 @@ def validation_traces(train_by_action, objects, gamma, decay, dt, validation=Non
     return traces, labels, durations
 
 
-def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, progress=None, matching=None):
-    """Learn gamma (edge weights), alpha and beta; returns the best parameters found."""
+def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, progress=None, matching=None,
+          event_weights="specificity"):
+    """Learn gamma (edge weights from the ``event_weights`` rule), alpha and beta; returns the
+    best parameters found."""
     unknown = {seq.action for seq in validation or ()} - set(train_by_action)
     if unknown:
         raise A2SNError("validation sequences of untrained action(s): %s" % ", ".join(sorted(unknown)))
     best = None
     for gamma in progress(gammas) if progress else gammas:
         traces, labels, durations = validation_traces(train_by_action, objects, gamma, decay, dt, validation,
-                                                      matching)
+                                                      matching, event_weights)
         found = search_decision(traces, labels, durations, dt)
         if best is None or found["objective"] > best["objective"] + 1e-12:
             best = dict(found, gamma=float(gamma), n_validation=len(traces),
