@@ -12,6 +12,7 @@ from a2sn.cli import main
 from a2sn.errors import A2SNError
 from a2sn.evaluation import Settings, fit, perceived_training
 from a2sn.objects import KitchenObjects
+from a2sn.recogniser import load_graphs
 from a2sn.state import State
 
 OBJECTS = KitchenObjects(["a", "b", "mug"])
@@ -61,7 +62,7 @@ def test_perceived_graphs_recognise_confused_tests_better_than_clean_ones(tmp_pa
         out = tmp_path / ("%s.json" % name)
         assert main(argv + extra + ["--json", str(out)]) == 0
         runs[name] = json.loads(out.read_text())
-    assert runs["perceived"]["train_confusion"] == THESIS_CONFUSION and "train_confusion" not in runs["clean"]
+    assert runs["perceived"]["train_confusion"] == "thesis_confusion.yaml" and "train_confusion" not in runs["clean"]
     assert runs["perceived"]["true_positive_rate"] > runs["clean"]["true_positive_rate"] + 0.05, runs
     assert runs["perceived"]["accuracy_at_end"] > runs["clean"]["accuracy_at_end"]
 
@@ -69,9 +70,13 @@ def test_perceived_graphs_recognise_confused_tests_better_than_clean_ones(tmp_pa
 def test_build_records_the_training_perception(tmp_path):
     out = tmp_path / "g"
     assert main(["--no-progress", "build", "--master-sequences", MASTER_SEQUENCES, "--train-confusion",
-                 THESIS_CONFUSION, "--train-copies", "2", "--out", str(out)]) == 0
+                 THESIS_CONFUSION, "--train-copies", "2", "--matching", "nearest", "--out", str(out)]) == 0
     doc = yaml.safe_load((out / "decision.yaml").read_text())
-    assert doc["train_confusion"] == THESIS_CONFUSION and doc["train_copies"] == 2
+    assert doc["train_confusion"] == "thesis_confusion.yaml" and doc["train_copies"] == 2
+    graphs, params = load_graphs(graphs_dir=str(out))  # what the node runs
+    assert params["matching"].missing_penalty == 0.25
+    cacao = next(g for g in graphs if g.action == "cacao")
+    assert State([91, 61, 41]) in {state for _, state in cacao.graph.nodes(data="state")}  # cacao seen as coffee
 
 
 def test_train_copies_below_one_exit_2(capsys):

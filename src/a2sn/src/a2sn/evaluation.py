@@ -3,6 +3,7 @@
 Every protocol returns a JSON-ready dict with at least n_tests, true_positive_rate,
 false_positive_rate, undetected_rate, mean_edt, mean_cod, alpha, beta (metrics.evaluate).
 """
+import os
 import re
 from dataclasses import dataclass, replace
 
@@ -110,7 +111,9 @@ def training_perception(settings):
     (information only: the graphs already hold it)."""
     perception = {"event_weights": settings.event_weights}
     if settings.train_confusion:
-        perception.update(train_confusion=settings.train_confusion, train_copies=settings.train_copies)
+        # the file name only: the information does not depend on where the tool was run
+        perception.update(train_confusion=os.path.basename(settings.train_confusion),
+                          train_copies=settings.train_copies)
     return perception
 
 
