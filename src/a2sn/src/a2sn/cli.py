@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from . import benchmark, evaluation, plotting
+from . import benchmark, evaluation, oracle, plotting
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
 from .errors import A2SNError
@@ -336,6 +336,24 @@ def _snapshots(pool, sequence, dt, graph, every_s):
     return shots[:8]
 
 
+def cmd_oracle(args):
+    noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
+    try:
+        thresholds = [float(t) for t in args.thresholds.split(",")]
+    except ValueError:
+        raise A2SNError("--thresholds: expected posteriors like 0.6,0.7,0.8") from None
+    result = oracle.oracle_protocol(args.master_sequences, noise, args.samples, args.tests, args.seed, thresholds,
+                                    _progress(args))
+    print("%d tests, %d generated sequences per action; forced choice at the end %.1f %%"
+          % (result["n_tests"], args.samples, 100 * result["accuracy_at_end"]))
+    print("%10s %8s %8s %11s" % ("posterior", "TP", "FP", "undetected"))
+    for r in result["thresholds"]:
+        print("%10.2f %6.1f %% %6.1f %% %9.1f %%" % (r["threshold"], 100 * r["true_positive_rate"],
+                                                  100 * r["false_positive_rate"], 100 * r["undetected_rate"]))
+    _write_json(args.json, result)
+    return 0
+
+
 # ---------------------------------------------------------------- bench, convert
 def cmd_bench(args):
     if args.max_graphs < 1 or args.nodes_per_graph < 2 or args.repeats < 1 or args.reference_repeats < 1:
@@ -422,6 +440,19 @@ def build_parser():
     _add_matching_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_plot)
+
+    p = sub.add_parser("oracle", help="upper bound under noise: a Bayes oracle knowing the master sequences")
+    p.add_argument("--master-sequences", metavar="FILE", required=True)
+    p.add_argument("--samples", type=int, default=100000, help="generated sequences per action (default 100000)")
+    p.add_argument("--tests", type=int, default=1000, help="test sequences per action (default 1000)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--thresholds", default="0.5,0.6,0.7,0.8,0.9", help="posteriors to decide at (comma-separated)")
+    g = p.add_argument_group("perception noise (as evaluate's)")
+    g.add_argument("--drop-events", type=float, default=0.0, metavar="P")
+    g.add_argument("--spurious-events", type=float, default=0.0, metavar="P")
+    g.add_argument("--confusion", metavar="FILE")
+    p.add_argument("--json", metavar="OUT")
+    p.set_defaults(func=cmd_oracle)
 
     p = sub.add_parser("bench", help="update time against graphs and nodes (thesis Fig 15.3)")
     p.add_argument("--json", metavar="OUT")
