@@ -45,7 +45,9 @@ def test_bad_csv_exits_2(tmp_path):
 
 @pytest.mark.parametrize("option, value, text", [("--alpha", "-1", "alpha must be >= 0"),
                                                  ("--beta", "0", "beta must be > 0"),
-                                                 ("--decay", "1.5", "decay must be in (0, 1)")])
+                                                 ("--decay", "1.5", "decay must be in (0, 1)"),
+                                                 ("--gamma", "-1", "gamma must be a number >= 0"),
+                                                 ("--false-positive-cost", "-1", "must be >= 0")])
 def test_out_of_range_parameters_exit_2(option, value, text):
     check_error(a2sn("evaluate", "--master-sequences", MASTER_SEQUENCES, "--tests", "5", option, value), 2, text)
 

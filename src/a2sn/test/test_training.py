@@ -71,3 +71,13 @@ def test_likelihood_weights_differ_from_specificity_on_repeated_events():
     train = {"x": [sequence([51, 11, 11, 11], "x")], "y": [sequence([51, 11, 21], "y")]}
     assert event_specificity(train)["x"][11] == pytest.approx(0.5)
     assert likelihood_bases(train)["x"][11] > 1.0
+
+
+def test_false_positive_cost_sets_how_readily_training_decides():
+    # one clear true positive; three weak leads that are right and four that are wrong
+    clear, weak = np.array([[10.0, 0.1]]), np.array([[1.0, 0.5]])
+    traces, labels = [clear] + [weak] * 7, [0, 0, 0, 0, 1, 1, 1, 1]
+    strict = search_decision(traces, labels, [1.0] * 8, 1.0)
+    lenient = search_decision(traces, labels, [1.0] * 8, 1.0, false_positive_cost=0.5)
+    assert strict["validation"]["false_positive_rate"] == 0.0 and strict["beta"] > 1.0
+    assert lenient["validation"]["true_positive_rate"] == 0.5 and lenient["beta"] <= 1.0

@@ -18,7 +18,7 @@ from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BET
 from .graph import load_graph_dir
 from .kscgr import convert_to_csv
 from .noise import NoiseSettings
-from .training import EVENT_WEIGHTS
+from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
@@ -62,6 +62,9 @@ def _add_run_options(p):
                         "1 + the naive Bayes log-likelihood ratio of the event (counts)")
     g.add_argument("--gamma", type=float, default=None,
                    help="edge weight exponent without --train-params (default 0: the thesis's uniform weights)")
+    g.add_argument("--false-positive-cost", type=float, default=FALSE_POSITIVE_COST, metavar="C",
+                   help="--train-params: cost of a false positive in the objective, TP - C FP - 0.25 EDT "
+                        "(default %g: twice an undetected sequence)" % FALSE_POSITIVE_COST)
     g.add_argument("--decay", type=float, default=None, help="decay factor per tick (default %g)" % DEFAULT_DECAY)
     g.add_argument("--rate", type=float, default=None, help="update rate in Hz (default %g)" % DEFAULT_RATE_HZ)
     _add_matching_options(p)
@@ -128,7 +131,8 @@ def _settings(args, defaults=None):
                     rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params,
                     matching=_matching(args, defaults), train_confusion=getattr(args, "train_confusion", None),
                     train_copies=getattr(args, "train_copies", 20),
-                    event_weights=getattr(args, "event_weights", "specificity"), gamma=getattr(args, "gamma", None) or 0.0)
+                    event_weights=getattr(args, "event_weights", "specificity"), gamma=getattr(args, "gamma", None) or 0.0,
+                    false_positive_cost=getattr(args, "false_positive_cost", FALSE_POSITIVE_COST))
 
 
 def _write_json(path, doc):

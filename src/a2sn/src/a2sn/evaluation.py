@@ -18,7 +18,7 @@ from .noise import NoiseSettings
 from .sequences import (generate_sequences, generate_tests, group_by_action, load_labelled_sequences,
                         load_master_sequences)
 from .simulation import run_sequences
-from .training import EVENT_WEIGHTS, build_graphs, train
+from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST, build_graphs, train
 
 THESIS_ALPHA, THESIS_BETA = 5.0, 10.0
 DEFAULT_DECAY, DEFAULT_RATE_HZ = 0.9, 1.0
@@ -42,6 +42,7 @@ class Settings:
     train_copies: int = 20
     event_weights: str = "specificity"  # the base of the edge weights, a key of training.EVENT_WEIGHTS
     gamma: float = 0.0  # edge weight exponent when not trained (0: the thesis's uniform weights)
+    false_positive_cost: float = FALSE_POSITIVE_COST  # c of the training objective (training.py)
 
     def __post_init__(self):
         if self.train_copies < 1:
@@ -51,6 +52,8 @@ class Settings:
         if isinstance(self.gamma, bool) or not isinstance(self.gamma, (int, float)) \
                 or not 0.0 <= self.gamma < float("inf"):
             raise A2SNError("gamma must be a number >= 0, got %r" % (self.gamma,))
+        if not 0.0 <= self.false_positive_cost < float("inf"):
+            raise A2SNError("--false-positive-cost must be >= 0, got %r" % (self.false_positive_cost,))
         check_parameters(self.alpha, self.beta)
         check_decay(self.decay)
         check_rate(self.rate_hz)
@@ -82,7 +85,8 @@ def fit(train_by_action, objects, settings, validation=None, progress=None, rng=
     train_by_action = perceived_training(train_by_action, objects, settings, rng)
     if settings.train_params:
         params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
-                       matching=settings.matching, event_weights=settings.event_weights)
+                       matching=settings.matching, event_weights=settings.event_weights,
+                       false_positive_cost=settings.false_positive_cost)
     else:
         params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": settings.gamma}
     return build_graphs(train_by_action, objects, params["gamma"], settings.event_weights), params
@@ -122,7 +126,8 @@ def _parameters(params, settings):
                 "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
                 "matching": matching_to_dict(settings.matching)}, **training_perception(settings))
     if settings.train_params:
-        out["training"] = {k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")}
+        out["training"] = dict({k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")},
+                               false_positive_cost=settings.false_positive_cost)
     return out
 
 

@@ -17,12 +17,13 @@ Learned parameters
 Objective (the thesis's three objectives, §12.4.1, in one number), maximised over a grid
 of gamma x alpha x beta on validation traces:
 
-    J = TP - FP - 0.25 * EDT + 0.01 * ln(min(COD, 100))
+    J = TP - c * FP - 0.25 * EDT + 0.01 * ln(min(COD, 100))
 
 TP, FP: true/false positive rates of the first decision; EDT: mean early detection time of
-the true positives (0..1); COD: median confidence of detection of the true positives. A
-wrong decision costs twice an undetected sequence (TP = 1 - FP - undetected), 1 point of TP
-is worth 4 points of EDT, and COD only breaks near-ties.
+the true positives (0..1); COD: median confidence of detection of the true positives. With
+the default c = 1 a wrong decision costs twice an undetected sequence (TP = 1 - FP -
+undetected); c = 0.5 (1.5 times) suits a target that accepts some false positives, such as
+TP >= 90 % with FP <= 10 %. 1 point of TP is worth 4 points of EDT, COD only breaks near-ties.
 
 Validation traces never come from the test sequences: either sequences generated from
 the master sequences with their own random stream, or, for recordings, leave-one-out over
@@ -44,6 +45,7 @@ GAMMAS = (0.0, 1.0, 2.0, 3.0, 4.0, 6.0)
 ALPHAS = (0.0, 0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0, 35.0, 60.0, 100.0)
 N_BETAS = 40
 EDT_WEIGHT = 0.25
+FALSE_POSITIVE_COST = 1.0
 COD_WEIGHT = 0.01
 
 
@@ -98,14 +100,14 @@ def build_graphs(train_by_action, objects, gamma=0.0, event_weights="specificity
     return graphs
 
 
-def objective(metrics, cod_median):
+def objective(metrics, cod_median, false_positive_cost=FALSE_POSITIVE_COST):
     edt = metrics["mean_edt"] if metrics["mean_edt"] is not None else 1.0
     cod = min(cod_median, 100.0) if np.isfinite(cod_median) else 100.0
-    return (metrics["true_positive_rate"] - metrics["false_positive_rate"] - EDT_WEIGHT * edt
+    return (metrics["true_positive_rate"] - false_positive_cost * metrics["false_positive_rate"] - EDT_WEIGHT * edt
             + COD_WEIGHT * np.log(max(cod, 1e-9)))
 
 
-def search_decision(traces, labels, durations, dt, alphas=ALPHAS):
+def search_decision(traces, labels, durations, dt, alphas=ALPHAS, false_positive_cost=FALSE_POSITIVE_COST):
     """Grid search of (alpha, beta) maximising the objective on traces; returns a dict."""
     padded, lengths = pad_traces(traces)
     labels = np.asarray(labels)
@@ -121,7 +123,7 @@ def search_decision(traces, labels, durations, dt, alphas=ALPHAS):
         for beta in betas:
             decisions = np.where(dominant & (top >= beta), best, NONE)
             metrics = evaluate(decisions, padded, lengths, labels, durations, dt)
-            score = objective(metrics, _median_cod(decisions, padded, labels))
+            score = objective(metrics, _median_cod(decisions, padded, labels), false_positive_cost)
             if result is None or score > result["objective"] + 1e-12:
                 result = {"alpha": float(alpha), "beta": float(beta), "objective": float(score),
                           "validation": metrics}
@@ -171,9 +173,9 @@ def validation_traces(train_by_action, objects, gamma, decay, dt, validation=Non
 
 
 def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, progress=None, matching=None,
-          event_weights="specificity"):
-    """Learn gamma (edge weights from the ``event_weights`` rule), alpha and beta; returns the
-    best parameters found."""
+          event_weights="specificity", false_positive_cost=FALSE_POSITIVE_COST):
+    """Learn gamma (edge weights from the ``event_weights`` rule), alpha and beta maximising the
+    objective with ``false_positive_cost`` (c); returns the best parameters found."""
     unknown = {seq.action for seq in validation or ()} - set(train_by_action)
     if unknown:
         raise A2SNError("validation sequences of untrained action(s): %s" % ", ".join(sorted(unknown)))
@@ -181,7 +183,7 @@ def train(train_by_action, objects, decay, dt, validation=None, gammas=GAMMAS, p
     for gamma in progress(gammas) if progress else gammas:
         traces, labels, durations = validation_traces(train_by_action, objects, gamma, decay, dt, validation,
                                                       matching, event_weights)
-        found = search_decision(traces, labels, durations, dt)
+        found = search_decision(traces, labels, durations, dt, false_positive_cost=false_positive_cost)
         if best is None or found["objective"] > best["objective"] + 1e-12:
             best = dict(found, gamma=float(gamma), n_validation=len(traces),
                         validation_source="generated" if validation is not None else "leave-one-out")
