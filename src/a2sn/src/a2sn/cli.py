@@ -18,10 +18,10 @@ from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BET
 from .graph import load_graph_dir
 from .kscgr import convert_to_csv
 from .noise import NoiseSettings
-from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
+from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST
 
 
 class _Parser(argparse.ArgumentParser):

@@ -152,8 +152,9 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
                   validation_noise=None):
     """Graphs from ``n_train`` generated sequences per action, parameters trained if asked.
 
-    Training, test, validation, stream sequences, the test noise and the validation noise
-    come from six independent random streams of ``seed`` (numpy SeedSequence.spawn):
+    Training, test, validation, stream sequences, the test noise, the validation noise and
+    the perceived training copies come from seven independent random streams of ``seed``
+    (numpy SeedSequence.spawn; the first six as before the seventh was added):
     training never sees a test sequence. ``validation_noise`` (a NoiseSettings) makes the
     validation sequences noisy, so that alpha, beta and gamma are chosen for that perception;
     without it ``settings.train_confusion`` is that perception (the validation sequences are
