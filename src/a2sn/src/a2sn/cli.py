@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from . import benchmark, evaluation, plotting
+from . import benchmark, evaluation, oracle, plotting
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
 from .errors import A2SNError
@@ -21,6 +21,7 @@ from .noise import NoiseSettings
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
+from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST
 
 
 class _Parser(argparse.ArgumentParser):
@@ -51,6 +52,19 @@ def _add_run_options(p):
                    help="minimum-value threshold, > 0 (default %g, the thesis's)" % THESIS_BETA)
     g.add_argument("--train-params", action="store_true",
                    help="learn alpha, beta and the edge weights from the training sequences only")
+    g.add_argument("--train-confusion", metavar="FILE",
+                   help="perception known at training time: graphs also built from copies of the training "
+                        "sequences with this confusion matrix applied (the tests stay as they are)")
+    g.add_argument("--train-copies", type=int, default=20,
+                   help="perceived copies per training sequence for --train-confusion (default 20)")
+    g.add_argument("--event-weights", choices=sorted(EVENT_WEIGHTS), default="specificity",
+                   help="base of the learned edge weights: specificity, K P(action|event) (default); likelihood, "
+                        "1 + the naive Bayes log-likelihood ratio of the event (counts)")
+    g.add_argument("--gamma", type=float, default=None,
+                   help="edge weight exponent without --train-params (default 0: the thesis's uniform weights)")
+    g.add_argument("--false-positive-cost", type=float, default=FALSE_POSITIVE_COST, metavar="C",
+                   help="--train-params: cost of a false positive in the objective, TP - C FP - 0.25 EDT "
+                        "(default %g: twice an undetected sequence)" % FALSE_POSITIVE_COST)
     g.add_argument("--decay", type=float, default=None, help="decay factor per tick (default %g)" % DEFAULT_DECAY)
     g.add_argument("--rate", type=float, default=None, help="update rate in Hz (default %g)" % DEFAULT_RATE_HZ)
     _add_matching_options(p)
@@ -107,15 +121,18 @@ def _add_generation_options(p):
 def _settings(args, defaults=None):
     defaults = defaults or {}
     train_params = getattr(args, "train_params", False)
-    if train_params and (args.alpha is not None or args.beta is not None):
-        raise A2SNError("--train-params learns alpha and beta: do not give --alpha/--beta with it")
+    if train_params and (args.alpha is not None or args.beta is not None or getattr(args, "gamma", None) is not None):
+        raise A2SNError("--train-params learns alpha, beta and gamma: do not give --alpha/--beta/--gamma with it")
 
     def pick(value, key, default):
         return value if value is not None else defaults.get(key, default)
     return Settings(alpha=pick(args.alpha, "alpha", THESIS_ALPHA), beta=pick(args.beta, "beta", THESIS_BETA),
                     decay=pick(args.decay, "decay", DEFAULT_DECAY),
                     rate_hz=pick(args.rate, "rate_hz", DEFAULT_RATE_HZ), train_params=train_params,
-                    matching=_matching(args, defaults))
+                    matching=_matching(args, defaults), train_confusion=getattr(args, "train_confusion", None),
+                    train_copies=getattr(args, "train_copies", 20),
+                    event_weights=getattr(args, "event_weights", "specificity"), gamma=getattr(args, "gamma", None) or 0.0,
+                    false_positive_cost=getattr(args, "false_positive_cost", FALSE_POSITIVE_COST))
 
 
 def _write_json(path, doc):
@@ -151,7 +168,7 @@ def cmd_build(args):
         g.export(os.path.join(out, "%s.yaml" % g.action))
     save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
                     settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
-                    matching=matching_to_dict(settings.matching))
+                    matching=matching_to_dict(settings.matching), **evaluation.training_perception(settings))
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -323,6 +340,24 @@ def _snapshots(pool, sequence, dt, graph, every_s):
     return shots[:8]
 
 
+def cmd_oracle(args):
+    noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
+    try:
+        thresholds = [float(t) for t in args.thresholds.split(",")]
+    except ValueError:
+        raise A2SNError("--thresholds: expected posteriors like 0.6,0.7,0.8") from None
+    result = oracle.oracle_protocol(args.master_sequences, noise, args.samples, args.tests, args.seed, thresholds,
+                                    _progress(args))
+    print("%d tests, %d generated sequences per action; forced choice at the end %.1f %%"
+          % (result["n_tests"], args.samples, 100 * result["accuracy_at_end"]))
+    print("%10s %8s %8s %11s" % ("posterior", "TP", "FP", "undetected"))
+    for r in result["thresholds"]:
+        print("%10.2f %6.1f %% %6.1f %% %9.1f %%" % (r["threshold"], 100 * r["true_positive_rate"],
+                                                  100 * r["false_positive_rate"], 100 * r["undetected_rate"]))
+    _write_json(args.json, result)
+    return 0
+
+
 # ---------------------------------------------------------------- bench, convert
 def cmd_bench(args):
     if args.max_graphs < 1 or args.nodes_per_graph < 2 or args.repeats < 1 or args.reference_repeats < 1:
@@ -409,6 +444,19 @@ def build_parser():
     _add_matching_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_plot)
+
+    p = sub.add_parser("oracle", help="upper bound under noise: a Bayes oracle knowing the master sequences")
+    p.add_argument("--master-sequences", metavar="FILE", required=True)
+    p.add_argument("--samples", type=int, default=100000, help="generated sequences per action (default 100000)")
+    p.add_argument("--tests", type=int, default=1000, help="test sequences per action (default 1000)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--thresholds", default="0.5,0.6,0.7,0.8,0.9", help="posteriors to decide at (comma-separated)")
+    g = p.add_argument_group("perception noise (as evaluate's)")
+    g.add_argument("--drop-events", type=float, default=0.0, metavar="P")
+    g.add_argument("--spurious-events", type=float, default=0.0, metavar="P")
+    g.add_argument("--confusion", metavar="FILE")
+    p.add_argument("--json", metavar="OUT")
+    p.set_defaults(func=cmd_oracle)
 
     p = sub.add_parser("bench", help="update time against graphs and nodes (thesis Fig 15.3)")
     p.add_argument("--json", metavar="OUT")

@@ -3,6 +3,7 @@
 Every protocol returns a JSON-ready dict with at least n_tests, true_positive_rate,
 false_positive_rate, undetected_rate, mean_edt, mean_cod, alpha, beta (metrics.evaluate).
 """
+import os
 import re
 from dataclasses import dataclass, replace
 
@@ -17,7 +18,7 @@ from .noise import NoiseSettings
 from .sequences import (generate_sequences, generate_tests, group_by_action, load_labelled_sequences,
                         load_master_sequences)
 from .simulation import run_sequences
-from .training import build_graphs, train
+from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST, build_graphs, train
 
 THESIS_ALPHA, THESIS_BETA = 5.0, 10.0
 DEFAULT_DECAY, DEFAULT_RATE_HZ = 0.9, 1.0
@@ -35,8 +36,24 @@ class Settings:
     rate_hz: float = DEFAULT_RATE_HZ
     train_params: bool = False
     matching: object = None  # None: the thesis's exact states; engine.NearestMatching: nearest states
+    # Perception model known at training time: graphs are built from the training sequences
+    # plus ``train_copies`` copies of each with this confusion matrix applied (never the tests).
+    train_confusion: str = None
+    train_copies: int = 20
+    event_weights: str = "specificity"  # the base of the edge weights, a key of training.EVENT_WEIGHTS
+    gamma: float = 0.0  # edge weight exponent when not trained (0: the thesis's uniform weights)
+    false_positive_cost: float = FALSE_POSITIVE_COST  # c of the training objective (training.py)
 
     def __post_init__(self):
+        if self.train_copies < 1:
+            raise A2SNError("--train-copies must be >= 1")
+        if self.event_weights not in EVENT_WEIGHTS:
+            raise A2SNError("event weights must be one of %s" % ", ".join(EVENT_WEIGHTS))
+        if isinstance(self.gamma, bool) or not isinstance(self.gamma, (int, float)) \
+                or not 0.0 <= self.gamma < float("inf"):
+            raise A2SNError("gamma must be a number >= 0, got %r" % (self.gamma,))
+        if not 0.0 <= self.false_positive_cost < float("inf"):
+            raise A2SNError("--false-positive-cost must be >= 0, got %r" % (self.false_positive_cost,))
         check_parameters(self.alpha, self.beta)
         check_decay(self.decay)
         check_rate(self.rate_hz)
@@ -46,14 +63,33 @@ class Settings:
         return 1.0 / self.rate_hz
 
 
-def fit(train_by_action, objects, settings, validation=None, progress=None):
-    """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta."""
+def perceived_training(train_by_action, objects, settings, rng):
+    """The training sequences plus, with ``settings.train_confusion``, ``train_copies`` copies
+    of each as the perception would report them (its confusion matrix applied, from ``rng``):
+    the graphs then hold the states a confused perception passes through, and the edge
+    weights (event specificity) are those of the perceived events."""
+    if not settings.train_confusion:
+        return train_by_action
+    noise = NoiseSettings(confusion_path=settings.train_confusion).build(objects, _all(train_by_action))
+    return {action: seqs + [noise.apply(s, rng) for s in seqs for _ in range(settings.train_copies)]
+            for action, seqs in train_by_action.items()}
+
+
+def fit(train_by_action, objects, settings, validation=None, progress=None, rng=None):
+    """Graphs (weights set) and decision parameters: trained, or the fixed alpha and beta.
+    ``rng`` draws the perceived training copies of ``settings.train_confusion``."""
+    if settings.train_confusion and settings.train_params and validation is None:
+        # Leave-one-out would hold a sequence out but keep its perceived copies in the graphs.
+        raise A2SNError("--train-confusion with --train-params needs generated validation sequences "
+                        "(--master-sequences)")
+    train_by_action = perceived_training(train_by_action, objects, settings, rng)
     if settings.train_params:
         params = train(train_by_action, objects, settings.decay, settings.dt, validation, progress=progress,
-                       matching=settings.matching)
+                       matching=settings.matching, event_weights=settings.event_weights,
+                       false_positive_cost=settings.false_positive_cost)
     else:
-        params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": 0.0}
-    return build_graphs(train_by_action, objects, params["gamma"]), params
+        params = {"alpha": settings.alpha, "beta": settings.beta, "gamma": settings.gamma}
+    return build_graphs(train_by_action, objects, params["gamma"], settings.event_weights), params
 
 
 def run_a2sn(graphs, tests, alpha, beta, settings, progress=None):
@@ -74,12 +110,24 @@ def _score(traces, decisions, tests, actions, settings):
     return evaluate_runs(traces, decisions, labels, durations, settings.dt, actions)
 
 
+def training_perception(settings):
+    """How the graphs were weighted and saw the perception, for the JSON and decision.yaml
+    (information only: the graphs already hold it)."""
+    perception = {"event_weights": settings.event_weights}
+    if settings.train_confusion:
+        # the file name only: the information does not depend on where the tool was run
+        perception.update(train_confusion=os.path.basename(settings.train_confusion),
+                          train_copies=settings.train_copies)
+    return perception
+
+
 def _parameters(params, settings):
-    out = {"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
-           "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
-           "matching": matching_to_dict(settings.matching)}
+    out = dict({"alpha": params["alpha"], "beta": params["beta"], "gamma": params["gamma"],
+                "decay": settings.decay, "rate_hz": settings.rate_hz, "trained": settings.train_params,
+                "matching": matching_to_dict(settings.matching)}, **training_perception(settings))
     if settings.train_params:
-        out["training"] = {k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")}
+        out["training"] = dict({k: params[k] for k in ("objective", "n_validation", "validation_source", "validation")},
+                               false_positive_cost=settings.false_positive_cost)
     return out
 
 
@@ -104,24 +152,29 @@ def master_graphs(path, n_train, seed, settings, n_validation=100, hold_present=
                   validation_noise=None):
     """Graphs from ``n_train`` generated sequences per action, parameters trained if asked.
 
-    Training, test, validation, stream sequences, the test noise and the validation noise
-    come from six independent random streams of ``seed`` (numpy SeedSequence.spawn):
+    Training, test, validation, stream sequences, the test noise, the validation noise and
+    the perceived training copies come from seven independent random streams of ``seed``
+    (numpy SeedSequence.spawn; the first six as before the seventh was added):
     training never sees a test sequence. ``validation_noise`` (a NoiseSettings) makes the
-    validation sequences noisy, so that alpha, beta and gamma are chosen for that perception.
+    validation sequences noisy, so that alpha, beta and gamma are chosen for that perception;
+    without it ``settings.train_confusion`` is that perception (the validation sequences are
+    perceived as the graphs' training copies are).
     """
     if n_train < 1 or (settings.train_params and n_validation < 1):
         raise A2SNError("--train and --validation must be >= 1")
     objects, generators = load_master_sequences(path)
-    train_rng, test_rng, validation_rng, stream_rng, noise_rng, validation_noise_rng = (
-        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(6))
+    train_rng, test_rng, validation_rng, stream_rng, noise_rng, validation_noise_rng, perception_rng = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(7))
     train_by_action = generate_sequences(generators, n_train, train_rng, hold_present)
     validation = None
+    if validation_noise is None and settings.train_confusion:
+        validation_noise = NoiseSettings(confusion_path=settings.train_confusion)
     if settings.train_params:
         validation = _all(generate_sequences(generators, n_validation, validation_rng, hold_present))
         if validation_noise is not None:
             noise = validation_noise.build(objects, _all(train_by_action))
             validation = noise.apply_all(validation, validation_noise_rng)
-    graphs, params = fit(train_by_action, objects, settings, validation, progress)
+    graphs, params = fit(train_by_action, objects, settings, validation, progress, perception_rng)
     return MasterRun(objects, generators, train_by_action, graphs, params, test_rng, stream_rng, noise_rng)
 
 
@@ -164,7 +217,7 @@ def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None)
     made noisy first; returns the runs, the actions, the parameters and the noisy tests."""
     train_by_action = group_by_action(train_seqs)
     tests = noise.build(objects, train_seqs).apply_all(tests, rng)
-    graphs, params = fit(train_by_action, objects, settings, None, progress)
+    graphs, params = fit(train_by_action, objects, settings, None, progress, rng)
     actions = [g.action for g in graphs]
     traces, decisions = run_a2sn(graphs, tests, params["alpha"], params["beta"], settings)
     bayes = NaiveBayes(train_by_action)
@@ -228,7 +281,7 @@ def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     # Trained parameters differ per fold ("folds"); the top-level values are their medians.
     result.update({k: float(np.median([f[k] for f in folds])) for k in ("alpha", "beta", "gamma")},
                   decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params,
-                  matching=matching_to_dict(settings.matching))
+                  matching=matching_to_dict(settings.matching), **training_perception(settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, all_actions, settings), name="naive Bayes")
     result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds, noise=noise.describe(), seed=seed)
     return result
