@@ -26,4 +26,5 @@
   <test_depend>rosbag</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

@@ -18,7 +18,7 @@ import yaml
 
 from .engine import check_decay, check_rate, matching_from_dict
 from .errors import A2SNError
-from .sequences import load_yaml
+from .sequences import load_yaml, reject_unknown_keys
 
 NONE = -1  # "no action recognised" in decision arrays
 
@@ -78,6 +78,9 @@ def decide_trace(trace, alpha, beta):
 
 
 PARAMETERS_FILE = "decision.yaml"
+#: Keys of decision.yaml; gamma and trained are for information only.
+PARAMETER_KEYS = ("alpha", "beta", "decay", "rate_hz", "matching", "gamma", "trained")
+MATCHING_KEYS = ("mode", "missing_penalty", "count_repeats", "confusion")
 
 
 def save_parameters(path, alpha, beta, decay, rate_hz, **extra):
@@ -93,6 +96,11 @@ def load_parameters(path):
     doc = load_yaml(path)
     if not isinstance(doc, dict) or not {"alpha", "beta", "decay", "rate_hz"} <= set(doc):
         raise A2SNError("%s: needs alpha, beta, decay and rate_hz" % path)
+    reject_unknown_keys(doc, PARAMETER_KEYS, path)
+    if isinstance(doc.get("matching"), dict):
+        reject_unknown_keys(doc["matching"], MATCHING_KEYS, "%s: matching" % path)
+        if not isinstance(doc["matching"].get("count_repeats", False), bool):
+            raise A2SNError("%s: matching: count_repeats must be true or false" % path)
     try:
         alpha, beta = check_parameters(doc["alpha"], doc["beta"])
         decay = check_decay(doc["decay"])

@@ -6,17 +6,19 @@ edge attributes: ``trigger``, ``weight``, ``factor``. A graph is built (``add_no
 ``+=``), then ``end()``-ed, after which it is read-only and can be run by engine.Pool.
 """
 import glob
-import math
 import os
 
 import networkx as nx
 import yaml
 
 from .errors import A2SNError
-from .sequences import load_yaml
+from .sequences import is_number, load_yaml, reject_unknown_keys
 from .state import MORE_THAN_ONE, State
 
 FORMAT = "a2sn-graph/1"
+GRAPH_KEYS = ("format", "action", "objects", "nodes", "edges")
+NODE_KEYS = ("id", "depth", "state", "end")
+EDGE_KEYS = ("source", "target", "trigger", "weight", "factor")
 
 
 class A2SNGraph:
@@ -189,13 +191,16 @@ class A2SNGraph:
         """Validate and rebuild an exported graph; A2SNError names the first problem found."""
         if not isinstance(doc, dict) or doc.get("format") != FORMAT:
             raise A2SNError("not an A2SN graph (expected format: %s)" % FORMAT)
+        reject_unknown_keys(doc, GRAPH_KEYS, "graph")
         for key in ("action", "nodes", "edges"):
             if key not in doc:
                 raise A2SNError("missing key %r" % key)
+        if not isinstance(doc["action"], str) or not doc["action"]:
+            raise A2SNError("'action' must be a non-empty name")
         objects = doc.get("objects")
         if objects is not None and not (isinstance(objects, list) and all(isinstance(o, str) for o in objects)):
             raise A2SNError("'objects' must be a list of names")
-        self = cls(str(doc["action"]), objects)
+        self = cls(doc["action"], objects)
         g = nx.DiGraph()
         if not isinstance(doc["nodes"], list) or not isinstance(doc["edges"], list):
             raise A2SNError("'nodes' and 'edges' must be lists")
@@ -205,22 +210,29 @@ class A2SNGraph:
             node, depth, events = item["id"], item["depth"], item["state"]
             if not _is_int(node) or not _is_int(depth) or depth < 0:
                 raise A2SNError("node %r: id and depth must be integers >= 0" % (node,))
+            reject_unknown_keys(item, NODE_KEYS, "node %d" % node)
             if not isinstance(events, list) or not all(_is_event(e) for e in events):
                 raise A2SNError("node %d: state must be a list of event ids" % node)
+            if not isinstance(item.get("end", False), bool):
+                raise A2SNError("node %d: end must be true or false" % node)
             if node in g:
                 raise A2SNError("duplicate node id %d" % node)
-            g.add_node(node, state=State(events), depth=depth, end=bool(item.get("end", False)))
+            g.add_node(node, state=State(events), depth=depth, end=item.get("end", False))
         for item in doc["edges"]:
-            if not isinstance(item, dict) or not {"source", "target", "trigger", "weight", "factor"} <= set(item):
+            if not isinstance(item, dict) or not set(EDGE_KEYS) <= set(item):
                 raise A2SNError("each edge needs source, target, trigger, weight and factor")
             u, v = item["source"], item["target"]
-            if u not in g or v not in g:
+            if not (_is_int(u) and _is_int(v) and u in g and v in g):
                 raise A2SNError("edge %r->%r: unknown node" % (u, v))
+            where = "edge %d->%d" % (u, v)
+            reject_unknown_keys(item, EDGE_KEYS, where)
+            if g.has_edge(u, v):
+                raise A2SNError("%s: given twice" % where)
             if not _is_event(item["trigger"]):
-                raise A2SNError("edge %d->%d: trigger must be an event id" % (u, v))
+                raise A2SNError("%s: trigger must be an event id" % where)
             weight, factor = item["weight"], item["factor"]
-            if not (_is_real(weight) and weight >= 0 and _is_real(factor) and 0 < factor <= 1):
-                raise A2SNError("edge %d->%d: need weight >= 0 and 0 < factor <= 1" % (u, v))
+            if not (is_number(weight) and weight >= 0 and is_number(factor) and 0 < factor <= 1):
+                raise A2SNError("%s: need weight >= 0 and 0 < factor <= 1" % where)
             g.add_edge(u, v, trigger=item["trigger"], weight=float(weight), factor=float(factor))
         _validate_structure(g)
         self.graph = g
@@ -281,6 +293,9 @@ def _validate_structure(g):
         if g.nodes[n]["depth"] != depth[n]:
             raise A2SNError("node %d: depth %d, expected %d" % (n, g.nodes[n]["depth"], depth[n]))
     for u, v, d in g.edges(data=True):
+        if abs(d["factor"] * g.in_degree(v) - 1) > 1e-9:
+            raise A2SNError("edge %d->%d: factor %g, expected 1/%d (edges entering node %d)"
+                            % (u, v, d["factor"], g.in_degree(v), v))
         if g.nodes[v]["end"]:
             continue
         su, sv = g.nodes[u]["state"], g.nodes[v]["state"]
@@ -301,7 +316,3 @@ def _is_int(x):
 
 def _is_event(x):
     return _is_int(x) and x > 10 and x % 10 != 0
-
-
-def _is_real(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)

@@ -118,17 +118,54 @@ class SequenceGenerator:
         return Sequence(name or self.action, self.action, intervals)
 
 
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice in one mapping (PyYAML keeps the last one,
+    so a duplicated key would silently override the first)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, (str, int, float, bool)) and key in seen:
+                raise yaml.constructor.ConstructorError(None, None, "duplicate key %r" % (key,), key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
 def load_yaml(path):
-    """Parse a YAML file; unreadable or invalid files raise A2SNError."""
+    """Parse a YAML file; unreadable, non-UTF-8 or invalid files, and duplicate keys, raise A2SNError."""
     try:
-        with open(path) as f:
-            return yaml.safe_load(f)
+        with open(path, encoding="utf-8") as f:
+            return yaml.load(f, Loader=_StrictLoader)
     except OSError as e:
         raise A2SNError("%s: cannot read: %s" % (path, e.strerror)) from None
+    except UnicodeDecodeError as e:
+        raise A2SNError("%s: not UTF-8 text (byte %d)" % (path, e.start)) from None
+    except RecursionError:
+        raise A2SNError("%s: invalid YAML: nested too deeply" % path) from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = " line %d" % (mark.line + 1) if mark else ""
-        raise A2SNError("%s:%s invalid YAML: %s" % (path, where, getattr(e, "problem", None) or e)) from None
+        problem = getattr(e, "problem", None) or str(e).splitlines()[0]  # a ReaderError's str() has several lines
+        raise A2SNError("%s:%s invalid YAML: %s" % (path, where, problem)) from None
+
+
+def reject_unknown_keys(mapping, known, where):
+    """A2SNError naming the first key of ``mapping`` not in ``known``: a misspelt key must not
+    be silently ignored."""
+    unknown = [k for k in mapping if k not in known]
+    if unknown:
+        raise A2SNError("%s: unknown key %r (known: %s)" % (where, unknown[0], ", ".join(known)))
+
+
+def is_number(x):
+    """A finite int or float from a parsed file (not a bool, not a numeric string)."""
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+MASTER_KEYS = ("objects", "actions")
+ACTION_KEYS = ("steps",)
+EVENT_KEYS = ("object", "event", "min_s", "max_s")
 
 
 def load_master_sequences(path):
@@ -136,6 +173,7 @@ def load_master_sequences(path):
     doc = load_yaml(path)
     if not isinstance(doc, dict) or "objects" not in doc or "actions" not in doc:
         raise A2SNError("%s: expected a mapping with 'objects' and 'actions'" % path)
+    reject_unknown_keys(doc, MASTER_KEYS, path)
     if not isinstance(doc["objects"], list):
         raise A2SNError("%s: 'objects' must be a list of names" % path)
     try:
@@ -147,28 +185,34 @@ def load_master_sequences(path):
         raise A2SNError("%s: 'actions' must be a non-empty mapping" % path)
     generators = {}
     for action, spec in actions.items():
+        if not isinstance(action, str) or not action.strip():
+            raise A2SNError("%s: action names must be non-empty strings, got %r" % (path, action))
         where = "%s: action %s" % (path, action)
         steps = spec.get("steps") if isinstance(spec, dict) else None
         if not isinstance(steps, list) or not steps:
             raise A2SNError("%s: needs a non-empty 'steps' list" % where)
-        generator = SequenceGenerator(action=str(action))
+        reject_unknown_keys(spec, ACTION_KEYS, where)
+        generator = SequenceGenerator(action=action)
         for i, step in enumerate(steps, 1):
+            step_where = "%s step %d" % (where, i)
             if not isinstance(step, list):
-                raise A2SNError("%s step %d: must be a list of events" % (where, i))
+                raise A2SNError("%s: must be a list of events" % step_where)
             parsed = []
             for item in step:
-                if not isinstance(item, dict) or not {"object", "event", "min_s", "max_s"} <= set(item):
-                    raise A2SNError("%s step %d: each event needs object, event, min_s, max_s" % (where, i))
+                if not isinstance(item, dict) or not set(EVENT_KEYS) <= set(item):
+                    raise A2SNError("%s: each event needs object, event, min_s, max_s" % step_where)
+                reject_unknown_keys(item, EVENT_KEYS, step_where)
+                if not isinstance(item["object"], str) or not is_number(item["min_s"]) or not is_number(item["max_s"]):
+                    raise A2SNError("%s: object must be a name, min_s and max_s numbers" % step_where)
                 try:
-                    parsed.append((objects.event_id(item["object"], item["event"]),
-                                   float(item["min_s"]), float(item["max_s"])))
-                except (TypeError, ValueError) as e:
-                    raise A2SNError("%s step %d: %s" % (where, i, e)) from None
+                    parsed.append((objects.event_id(item["object"], item["event"]), item["min_s"], item["max_s"]))
+                except A2SNError as e:
+                    raise A2SNError("%s: %s" % (step_where, e)) from None
             try:
                 generator.add_step(parsed)
             except A2SNError as e:
-                raise A2SNError("%s step %d: %s" % (where, i, e)) from None
-        generators[str(action)] = generator
+                raise A2SNError("%s: %s" % (step_where, e)) from None
+        generators[action] = generator
     return objects, generators
 
 
@@ -199,7 +243,7 @@ def read_labelled_csv(path):
     Object names are kept as text: the caller fixes the object list (see load_labelled_sequences).
     """
     try:
-        with open(path, newline="") as f:
+        with open(path, newline="", encoding="utf-8") as f:
             reader = csv.DictReader(f)
             header = reader.fieldnames or []
             missing = [c for c in CSV_COLUMNS if c not in header]
@@ -230,6 +274,8 @@ def read_labelled_csv(path):
         raise A2SNError("%s: cannot read: %s" % (path, e.strerror)) from None
     except csv.Error as e:
         raise A2SNError("%s: invalid CSV: %s" % (path, e)) from None
+    except UnicodeDecodeError as e:
+        raise A2SNError("%s: not UTF-8 text (byte %d)" % (path, e.start)) from None
     if not raw:
         raise A2SNError("%s: no sequences" % path)
     return [(name, action, attrs, rows) for name, (action, attrs, rows) in raw.items()]
