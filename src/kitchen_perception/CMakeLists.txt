@@ -105,6 +105,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_${PROJECT_NAME} ${PROJECT_NAME}_gencfg)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE KITCHEN_PERCEPTION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
+  # cloudFromMsg fuzzed: compiled here with AddressSanitizer so that an out-of-bounds read fails.
+  catkin_add_gtest(test_cloud_from_msg test/main.cpp test/test_cloud_from_msg.cpp src/nodelets/conversions.cpp)
+  target_compile_options(test_cloud_from_msg PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(test_cloud_from_msg PRIVATE -fsanitize=address,undefined)
+  target_link_libraries(test_cloud_from_msg ${PROJECT_NAME} ${catkin_LIBRARIES})
+
   find_package(rostest REQUIRED)
   # Each camera of the static bag against its site reference cloud (about 40 s each).
   foreach(camera cam1 cam2 cam3)

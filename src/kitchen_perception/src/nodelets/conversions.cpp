@@ -2,6 +2,9 @@
 
 #include <pcl_conversions/pcl_conversions.h>
 
+#include <array>
+#include <cstring>
+
 namespace kitchen_perception
 {
 geometry_msgs::Pose toPose(const OrientedBox& box)
@@ -120,10 +123,19 @@ std::string fieldNames(const sensor_msgs::PointCloud2& msg)
     names += (names.empty() ? "" : " ") + field.name;
   return names.empty() ? "none" : names;
 }
+
+/// True when `field` is one 4-byte value of type `datatype` inside a point of `point_step`
+/// bytes (64-bit sum: an offset near 2^32 must not wrap around into the point).
+bool holdsOne(const sensor_msgs::PointField* field, std::uint8_t datatype, std::uint32_t point_step)
+{
+  return field && field->datatype == datatype && field->count == 1 &&
+         static_cast<std::uint64_t>(field->offset) + 4 <= point_step;
+}
 }  // namespace
 
 Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
 {
+  using sensor_msgs::PointField;
   const std::size_t points = static_cast<std::size_t>(msg.width) * msg.height;
   if (points > kMaxCloudPoints)
     throw InputError("cloud of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) +
@@ -131,22 +143,50 @@ Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
   if (points > 0 && msg.height <= 1)
     throw InputError("needs an organized cloud (height > 1), got " + std::to_string(msg.width) + "x" +
                      std::to_string(msg.height) + ": the segmentation works on the pixel grid");
+  if (msg.is_bigendian)
+    throw InputError("big-endian cloud: only little-endian point data is converted");
   if (msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||
       msg.data.size() != static_cast<std::size_t>(msg.row_step) * msg.height)
     throw InputError("corrupt cloud: " + std::to_string(msg.data.size()) + " bytes of data for " + std::to_string(msg.width) +
                      "x" + std::to_string(msg.height) + " points of " + std::to_string(msg.point_step) + " bytes (row_step " +
                      std::to_string(msg.row_step) + ")");
-  for (const char* name : { "x", "y", "z" })
+  std::array<std::uint32_t, 3> xyz_offsets{};
+  for (int k = 0; k < 3; ++k)
   {
-    const sensor_msgs::PointField* field = findField(msg, name);
-    if (!field || field->datatype != sensor_msgs::PointField::FLOAT32 || field->offset + 4 > msg.point_step)
-      throw InputError(std::string("cloud has no float32 '") + name + "' field inside its points (fields: " + fieldNames(msg) + ")");
+    const std::string name(1, "xyz"[k]);
+    const PointField* field = findField(msg, name);
+    if (!holdsOne(field, PointField::FLOAT32, msg.point_step))
+      throw InputError("cloud has no float32 '" + name + "' field (count 1) inside its points (fields: " + fieldNames(msg) + ")");
+    xyz_offsets[k] = field->offset;
   }
-  const sensor_msgs::PointField* colour = findField(msg, "rgb") ? findField(msg, "rgb") : findField(msg, "rgba");
-  if (!colour || colour->offset + 4 > msg.point_step)
-    throw InputError("cloud has no rgb field: objects cannot be recognised by colour (fields: " + fieldNames(msg) + ")");
+  // PCL's rules for PointXYZRGB: rgb as float32 or uint32, else rgba as uint32.
+  const PointField* rgb = findField(msg, "rgb");
+  const PointField* colour = rgb ? rgb : findField(msg, "rgba");
+  const bool colour_ok = rgb ? holdsOne(rgb, PointField::FLOAT32, msg.point_step) ||
+                                   holdsOne(rgb, PointField::UINT32, msg.point_step)
+                             : holdsOne(colour, PointField::UINT32, msg.point_step);
+  if (!colour_ok)
+    throw InputError("cloud has no rgb (float32 or uint32) or rgba (uint32) field inside its points: objects cannot be "
+                     "recognised by colour (fields: " + fieldNames(msg) + ")");
+
+  // Copied here rather than by pcl::fromROSMsg: it copies the whole blob once more first.
   Cloud cloud;
-  pcl::fromROSMsg(msg, cloud);
+  pcl_conversions::toPCL(msg.header, cloud.header);
+  cloud.resize(msg.width, msg.height);
+  cloud.is_dense = msg.is_dense;
+  for (std::uint32_t v = 0; v < msg.height; ++v)
+  {
+    const std::uint8_t* row = msg.data.data() + static_cast<std::size_t>(v) * msg.row_step;
+    for (std::uint32_t u = 0; u < msg.width; ++u)
+    {
+      const std::uint8_t* in = row + static_cast<std::size_t>(u) * msg.point_step;
+      PointT& p = cloud[static_cast<std::size_t>(v) * msg.width + u];
+      std::memcpy(&p.x, in + xyz_offsets[0], 4);
+      std::memcpy(&p.y, in + xyz_offsets[1], 4);
+      std::memcpy(&p.z, in + xyz_offsets[2], 4);
+      std::memcpy(&p.rgba, in + colour->offset, 4);
+    }
+  }
   return cloud;
 }
 

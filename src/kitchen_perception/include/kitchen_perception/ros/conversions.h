@@ -35,8 +35,10 @@ visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const
                                            const std::string& ns, float r, float g, float b);
 
 /// A camera cloud message as the pipeline needs it, converted; throws InputError naming
-/// what is wrong first: not organized, data length not matching width x height (row_step, point_step),
-/// float32 x, y, z and an rgb/rgba field missing or outside the point, too many points.
+/// what is wrong first: too many points, not organized, big-endian, data length not matching
+/// width x height (row_step, point_step), float32 x, y, z (count 1) and an rgb (float32 or
+/// uint32) or rgba (uint32) field missing, of another type or not inside the point. Never
+/// reads outside `msg.data`.
 Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg);
 
 /// The points of each index set, each set in its own colour, for rviz.
