@@ -49,6 +49,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 add_library(${PROJECT_NAME}
   src/lib/geometry.cpp
   src/lib/object_segmentation.cpp
+  src/lib/pcd_file.cpp
   src/lib/pipeline.cpp
   src/lib/plane_segmentation.cpp
   src/lib/preprocessor.cpp

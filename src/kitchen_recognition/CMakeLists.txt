@@ -46,6 +46,7 @@ add_library(${PROJECT_NAME}
   src/lib/dataset.cpp
   src/lib/evaluation.cpp
   src/lib/features.cpp
+  src/lib/model_file.cpp
   src/lib/object_view.cpp
   src/lib/recogniser.cpp
   src/lib/segment_labelling.cpp

@@ -63,6 +63,17 @@ void requireUsable(const Cloud& cloud, const std::string& stage, std::size_t min
 /// As requireUsable, and also requires an organized cloud (height > 1).
 void requireOrganized(const Cloud& cloud, const std::string& stage, std::size_t min_points);
 
+/// The first field called `name` of a cloud's field list (pcl::PCLPointField or
+/// sensor_msgs::PointField), or nullptr.
+template <class Field>
+const Field* findField(const std::vector<Field>& fields, const std::string& name)
+{
+  for (const Field& field : fields)
+    if (field.name == name)
+      return &field;
+  return nullptr;
+}
+
 /// Oriented box of cloud[indices] whose z axis is `up` (unit): the
 /// minimum-area rectangle of the points projected on the plane orthogonal to
 /// `up`, and their extent along `up`. x is the rectangle's longer side.

@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <set>
@@ -38,12 +39,11 @@ public:
 private:
   void read(const cv::FileNode& n, const char* name, bool& value)
   {
-    if (n.isInt())
-      value = static_cast<int>(n) != 0;
-    else if (n.isString() && (n.string() == "true" || n.string() == "false"))
+    // Not an integer: rosparam would load `crop: 5` as an int, which the nodelets refuse.
+    if (n.isString() && (n.string() == "true" || n.string() == "false"))
       value = n.string() == "true";
     else
-      fail(name, "a boolean");
+      fail(name, "true or false");
   }
   void read(const cv::FileNode& n, const char* name, int& value)
   {
@@ -53,8 +53,8 @@ private:
   }
   void read(const cv::FileNode& n, const char* name, double& value)
   {
-    if (!n.isInt() && !n.isReal())
-      fail(name, "a number");
+    if ((!n.isInt() && !n.isReal()) || !std::isfinite(static_cast<double>(n)))
+      fail(name, "a finite number");
     value = static_cast<double>(n);
   }
   [[noreturn]] void fail(const char* name, const char* what) const
@@ -76,11 +76,15 @@ void readSection(const cv::FileNode& root, const std::string& path, const char* 
   if (!node.isMap())
     throw std::runtime_error(path + ": " + section + " must be a map");
   const std::string where = path + ": " + section;
-  std::set<std::string> used;
+  std::set<std::string> used, seen;
   (params.visit(YamlReader(node, where, used)), ...);
   for (const std::string& key : node.keys())
+  {
     if (!used.count(key))
       throw std::runtime_error(where + ": unknown parameter " + key);
+    if (!seen.insert(key).second)
+      throw std::runtime_error(where + ": " + key + " given twice");
+  }
 }
 
 /// Wall and CPU time of one stage.
@@ -131,9 +135,14 @@ void PipelineParams::load(const std::string& path)
     throw std::runtime_error(path + ": expected a map of nodelet sections");
   static const std::set<std::string> sections = { "calibration", "plane_segmentation", "surface_segmentation",
                                                   "object_segmentation" };
+  std::set<std::string> seen;
   for (const std::string& key : root.keys())
+  {
     if (!sections.count(key))
       throw std::runtime_error(path + ": unknown section " + key);
+    if (!seen.insert(key).second)
+      throw std::runtime_error(path + ": section " + key + " given twice");
+  }
   readSection(root, path, "calibration", registrar, preprocessor);
   readSection(root, path, "plane_segmentation", plane);
   readSection(root, path, "surface_segmentation", surface);

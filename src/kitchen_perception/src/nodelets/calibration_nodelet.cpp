@@ -1,6 +1,7 @@
 // Calibration nodelet (thesis §10.2, Table 10.1): registers the camera in the
 // world (Registrar: ICP against a ground-truth cloud for the first frames),
 // cuts the cloud to the volume of interest and subsamples it (Preprocessor).
+#include "kitchen_perception/pcd_file.h"
 #include "kitchen_perception/preprocessor.h"
 #include "kitchen_perception/registrar.h"
 #include "kitchen_perception/ros/conversions.h"
@@ -8,7 +9,6 @@
 
 #include <kitchen_perception/CalibrationConfig.h>
 
-#include <pcl/io/pcd_io.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -34,11 +34,15 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
     std::string ground_truth;
     if (pnh_.getParam("ground_truth", ground_truth) && !ground_truth.empty())
     {
-      Cloud cloud;
-      if (pcl::io::loadPCDFile(ground_truth, cloud) < 0)
-        NODELET_ERROR("cannot read the ground-truth cloud %s: the nominal pose is kept", ground_truth.c_str());
-      else
-        registrar_.setGroundTruth(cloud);
+      const Cloud::Ptr cloud = loadPcd(ground_truth);  // a bad file stops the stage (StageNodelet)
+      try
+      {
+        registrar_.setGroundTruth(*cloud);
+      }
+      catch (const InputError& e)
+      {
+        throw InputError(ground_truth + ": " + e.what());
+      }
     }
     else
     {
@@ -48,6 +52,11 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
     cut_pub_ = pnh_.advertise<CloudMsg>("cut", 1);
     subsampled_pub_ = pnh_.advertise<CloudMsg>("subsampled", 1);
     subscribe(std::string("input"), &CalibrationNodelet::callback);
+  }
+
+  std::vector<std::string> ownParameters() const override
+  {
+    return { "world_frame", "registered_frame", "publish_tf", "initial_pose", "ground_truth" };
   }
 
   void reconfigured(const CalibrationConfig& /*config*/) override { restart_ = true; }

@@ -108,14 +108,6 @@ visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const
 
 namespace
 {
-const sensor_msgs::PointField* findField(const sensor_msgs::PointCloud2& msg, const std::string& name)
-{
-  for (const sensor_msgs::PointField& field : msg.fields)
-    if (field.name == name)
-      return &field;
-  return nullptr;
-}
-
 std::string fieldNames(const sensor_msgs::PointCloud2& msg)
 {
   std::string names;
@@ -154,14 +146,14 @@ Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
   for (int k = 0; k < 3; ++k)
   {
     const std::string name(1, "xyz"[k]);
-    const PointField* field = findField(msg, name);
+    const PointField* field = findField(msg.fields, name);
     if (!holdsOne(field, PointField::FLOAT32, msg.point_step))
       throw InputError("cloud has no float32 '" + name + "' field (count 1) inside its points (fields: " + fieldNames(msg) + ")");
     xyz_offsets[k] = field->offset;
   }
   // PCL's rules for PointXYZRGB: rgb as float32 or uint32, else rgba as uint32.
-  const PointField* rgb = findField(msg, "rgb");
-  const PointField* colour = rgb ? rgb : findField(msg, "rgba");
+  const PointField* rgb = findField(msg.fields, "rgb");
+  const PointField* colour = rgb ? rgb : findField(msg.fields, "rgba");
   const bool colour_ok = rgb ? holdsOne(rgb, PointField::FLOAT32, msg.point_step) ||
                                    holdsOne(rgb, PointField::UINT32, msg.point_step)
                              : holdsOne(colour, PointField::UINT32, msg.point_step);

@@ -30,6 +30,8 @@ class ObjectSegmentationNodelet : public StageNodelet<ObjectSegmentationConfig>
     subscribeExact(std::string("input"), std::string("surfaces"), &ObjectSegmentationNodelet::callback);
   }
 
+  std::vector<std::string> ownParameters() const override { return { "camera", "camera_frame" }; }
+
   void callback(const boost::shared_ptr<const CloudMsg>& cloud, const kitchen_msgs::SurfaceArray::ConstPtr& surfaces)
   {
     frame([&] {

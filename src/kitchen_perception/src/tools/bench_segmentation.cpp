@@ -2,6 +2,7 @@
 // frames on one core, next to the thesis's Table 14.2. See kUsage.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/synthetic_scene.h"
+#include "kitchen_perception/pcd_file.h"
 #include "tool_util.h"
 
 #include <opencv2/core/utility.hpp>
@@ -61,7 +62,7 @@ std::vector<Frame> mosdFrames(const fs::path& dir)
   kp::Pipeline finder(kp::PipelineParams::sensorFrame());
   for (int n = 0; fs::exists(dir / ("learn" + std::to_string(n) + ".pcd")); ++n)
   {
-    const kp::Cloud::Ptr full = kp::tools::loadCloud((dir / ("learn" + std::to_string(n) + ".pcd")).string());
+    const kp::Cloud::Ptr full = kp::loadPcd((dir / ("learn" + std::to_string(n) + ".pcd")).string());
     const int width = 512, height = 424;
     const int u0 = (static_cast<int>(full->width) - width) / 2, v0 = (static_cast<int>(full->height) - height) / 2;
     if (u0 < 0 || v0 < 0)

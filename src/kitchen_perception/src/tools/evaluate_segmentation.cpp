@@ -1,6 +1,7 @@
 // evaluate_segmentation: object-level precision and recall (point-set IoU)
 // of the segmentation on the labelled mOSD scenes.
 #include "kitchen_perception/pipeline.h"
+#include "kitchen_perception/pcd_file.h"
 #include "tool_util.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -126,7 +127,7 @@ int main(int argc, char** argv)
     {
       const std::string name = "learn" + std::to_string(n);
       std::vector<uint32_t> labels;
-      const kp::Cloud::Ptr cloud = kp::tools::loadCloud((dir / (name + ".pcd")).string(), &labels);
+      const kp::Cloud::Ptr cloud = kp::loadPcd((dir / (name + ".pcd")).string(), &labels);
       if (labels.size() != cloud->size())
         throw std::runtime_error(name + ".pcd has no label field");
       kp::Pipeline pipeline(params);

@@ -1,6 +1,7 @@
 // segment_pcd: plane, surface and object segmentation of one organized PCD
 // file in any sensor frame, without ROS. See kUsage.
 #include "kitchen_perception/pipeline.h"
+#include "kitchen_perception/pcd_file.h"
 #include "tool_util.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -37,7 +38,7 @@ int main(int argc, char** argv)
     kp::PipelineParams params = kp::PipelineParams::sensorFrame();
     if (args.has("params"))
       params.load(args.get("params"));
-    const kp::Cloud::Ptr cloud = kp::tools::loadCloud(args.positional[0]);
+    const kp::Cloud::Ptr cloud = kp::loadPcd(args.positional[0]);
     kp::Pipeline pipeline(params);
     const kp::PipelineResult result = pipeline.run(cloud);
     if (result.planes.empty())

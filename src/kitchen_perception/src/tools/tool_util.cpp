@@ -1,8 +1,6 @@
 #include "tool_util.h"
 
 #include <opencv2/imgproc.hpp>
-#include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,30 +38,6 @@ std::string Args::get(const std::string& key, const std::string& fallback) const
 {
   const auto it = options.find(key);
   return it == options.end() ? fallback : it->second;
-}
-
-Cloud::Ptr loadCloud(const std::string& path, std::vector<uint32_t>* labels)
-{
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // our own one-line errors only
-  pcl::PCLPointCloud2 blob;
-  pcl::PCDReader reader;
-  if (reader.read(path, blob) < 0)
-    throw std::runtime_error(path + ": cannot read the PCD file");
-  Cloud::Ptr cloud(new Cloud);
-  pcl::fromPCLPointCloud2(blob, *cloud);
-  if (labels)
-  {
-    labels->clear();
-    for (const pcl::PCLPointField& f : blob.fields)
-      if (f.name == "label")
-      {
-        pcl::PointCloud<pcl::Label> l;
-        pcl::fromPCLPointCloud2(blob, l);
-        for (const pcl::Label& p : l)
-          labels->push_back(p.label);
-      }
-  }
-  return cloud;
 }
 
 void Json::separate()

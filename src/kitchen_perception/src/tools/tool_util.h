@@ -1,4 +1,4 @@
-// Helpers shared by the command-line tools: argument parsing, cloud loading,
+// Helpers shared by the command-line tools: argument parsing,
 // a small JSON writer, a progress bar and the object overlay image.
 #pragma once
 
@@ -25,11 +25,6 @@ struct Args
   std::map<std::string, std::string> options;
   std::vector<std::string> positional;
 };
-
-/// Loads an organized PCD file with x y z (and rgb/rgba if present); `labels`
-/// receives the `label` field when asked for and present (else it stays
-/// empty). Throws std::runtime_error with the reason.
-Cloud::Ptr loadCloud(const std::string& path, std::vector<uint32_t>* labels = nullptr);
 
 /// Minimal streaming JSON writer: values, arrays and objects with commas.
 class Json

@@ -1,4 +1,5 @@
 #include "kitchen_recognition/classifiers.h"
+#include "kitchen_recognition/model_file.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -168,19 +169,23 @@ std::unique_ptr<Classifier> Classifier::load(const std::string& path)
   if (!fs.isOpened())
     throw ModelError("classifier file " + path + " is missing or unreadable");
   const cv::FileNode root = fs.root();
-  requireNode(root, "classifier", path);
-  const std::string kind = root["classifier"];
+  const std::string kind = model_file::readString(root, "classifier", path);
   std::unique_ptr<Classifier> classifier;
   if (kind == "svm")
+  {
     classifier = std::make_unique<SvmClassifier>();
+    model_file::checkKeys(root, { "classifier", "dimension", "classes", "machines" }, path);
+  }
   else if (kind == "hcomp")
+  {
     classifier = std::make_unique<HistogramComparison>();
+    model_file::checkKeys(root, { "classifier", "dimension", "classes", "metric", "class_means", "temperature",
+                                  "reference_labels", "references" }, path);
+  }
   else
     throw ModelError(path + ": unknown classifier '" + kind + "' (known: svm, hcomp)");
-  requireNode(root, "dimension", path);
-  requireNode(root, "classes", path);
-  root["classes"] >> classifier->classes_;
-  classifier->dimension_ = int(root["dimension"]);
+  classifier->classes_ = model_file::readNames(root, "classes", path);
+  classifier->dimension_ = model_file::readInt(root, "dimension", path);
   if (classifier->dimension_ < 1 || classifier->classes_.size() < 2)
     throw ModelError(path + ": a classifier needs a positive dimension and at least two classes");
   try
@@ -334,10 +339,11 @@ void SvmClassifier::readModel(const cv::FileNode& node, const std::string& where
   machines_.clear();
   for (const auto& entry : list)
   {
+    model_file::checkKeys(entry, { "platt_a", "platt_b", "svm" }, where + ": machine");
     requireNode(entry, "svm", where);
     Machine m;
-    m.a = double(entry["platt_a"]);
-    m.b = double(entry["platt_b"]);
+    m.a = model_file::readReal(entry, "platt_a", where);
+    m.b = model_file::readReal(entry, "platt_b", where);
     m.svm = cv::ml::SVM::create();
     m.svm->read(entry["svm"]);
     if (!m.svm->isTrained() || m.svm->getVarCount() != dimension_)
@@ -469,14 +475,14 @@ void HistogramComparison::readModel(const cv::FileNode& node, const std::string&
     requireNode(node, key, where);
   try
   {
-    metric_ = metricFromName(node["metric"]);
+    metric_ = metricFromName(model_file::readString(node, "metric", where));
   }
   catch (const std::invalid_argument& e)
   {
     throw ModelError(where + ": " + e.what());
   }
-  class_means_ = int(node["class_means"]) != 0;
-  temperature_ = double(node["temperature"]);
+  class_means_ = model_file::readInt(node, "class_means", where) != 0;
+  temperature_ = model_file::readReal(node, "temperature", where);
   node["reference_labels"] >> reference_labels_;
   node["references"] >> references_;
   if (references_.type() != CV_32F || references_.cols != dimension_ ||

@@ -1,4 +1,5 @@
 #include "kitchen_recognition/features.h"
+#include "kitchen_recognition/model_file.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -94,12 +95,14 @@ std::unique_ptr<FeatureExtraction> FeatureExtraction::read(const cv::FileNode& n
 {
   if (!node.isMap() || node["type"].empty())
     throw ModelError("a descriptor entry must be a map with a 'type'");
-  const std::string type = node["type"];
-  const Scaling scaling = scalingFromName(node["scaling"].empty() ? "none" : std::string(node["scaling"]));
-  const float factor = node["factor"].empty() ? 1.f : float(node["factor"]);
+  const std::string type = model_file::readString(node, "type", "a descriptor");
+  const std::string where = "descriptor " + type;
+  const Scaling scaling = scalingFromName(node["scaling"].empty() ? "none" : model_file::readString(node, "scaling", where));
+  const float factor = node["factor"].empty() ? 1.f : float(model_file::readReal(node, "factor", where));
   if (type == "normal_angle_histogram")
   {
-    const int shift = int(node["shift"]);
+    model_file::checkKeys(node, { "type", "scaling", "factor", "inclination_bins", "azimuth_bins", "shift" }, where);
+    const int shift = model_file::readInt(node, "shift", where);
     if (shift < int(HistogramShift::kNone) || shift > int(HistogramShift::kAzimuth))
       throw ModelError("descriptor normal_angle_histogram: 'shift' must be 0 (none), 1 (both) or 2 (azimuth)");
     return std::make_unique<NormalAngleHistogram>(readPositive(node, "inclination_bins"),
@@ -108,17 +111,22 @@ std::unique_ptr<FeatureExtraction> FeatureExtraction::read(const cv::FileNode& n
   }
   if (type == "hue_saturation_histogram")
   {
+    model_file::checkKeys(node, { "type", "scaling", "factor", "hue_bins", "saturation_bins", "value_bins",
+                                  "achromatic", "min_saturation", "min_value" }, where);
     HueSaturationHistogram::Params p;
     p.hue_bins = readPositive(node, "hue_bins");
     p.saturation_bins = readPositive(node, "saturation_bins");
-    p.value_bins = int(node["value_bins"]);
-    p.achromatic = int(node["achromatic"]) != 0;
-    p.min_saturation = int(node["min_saturation"]);
-    p.min_value = int(node["min_value"]);
+    p.value_bins = model_file::readInt(node, "value_bins", where);
+    p.achromatic = model_file::readInt(node, "achromatic", where) != 0;
+    p.min_saturation = model_file::readInt(node, "min_saturation", where);
+    p.min_value = model_file::readInt(node, "min_value", where);
     return std::make_unique<HueSaturationHistogram>(p, scaling, factor);
   }
   if (type == "size")
+  {
+    model_file::checkKeys(node, { "type", "scaling", "factor" }, where);
     return std::make_unique<SizeFeatures>(factor);
+  }
   throw ModelError("unknown descriptor type '" + type +
                    "' (known: normal_angle_histogram, hue_saturation_histogram, size)");
 }

@@ -1,4 +1,5 @@
 #include "kitchen_recognition/recogniser.h"
+#include "kitchen_recognition/model_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -281,21 +282,27 @@ Recogniser Recogniser::load(const std::string& dir)
   if (!fs.isOpened() || std::string(fs["format"]) != kFormat)
     throw ModelError(manifest + " is not a " + kFormat + " file");
 
+  const cv::FileNode root = fs.root();
+  model_file::checkKeys(root, { "format", "method", "soft_gating", "unknown_threshold", "min_points",
+                                "min_grid_neighbours", "neighbour_radius", "labels", "shapes", "colour_classifier",
+                                "shape_features", "colour_features" }, manifest);
   Recogniser r;
-  r.method_ = std::string(fs["method"]);
-  r.soft_gating_ = int(fs["soft_gating"]) != 0;
-  r.unknown_threshold_ = float(fs["unknown_threshold"]);
-  r.view_params_.min_points = int(fs["min_points"]);
-  r.view_params_.min_grid_neighbours = int(fs["min_grid_neighbours"]);
-  r.view_params_.neighbour_radius = double(fs["neighbour_radius"]);
+  r.method_ = model_file::readString(root, "method", manifest);
+  r.soft_gating_ = model_file::readInt(root, "soft_gating", manifest) != 0;
+  r.unknown_threshold_ = float(model_file::readReal(root, "unknown_threshold", manifest));
+  r.view_params_.min_points = model_file::readInt(root, "min_points", manifest);
+  r.view_params_.min_grid_neighbours = model_file::readInt(root, "min_grid_neighbours", manifest);
+  r.view_params_.neighbour_radius = model_file::readReal(root, "neighbour_radius", manifest);
   const cv::FileNode colour = fs["colour_classifier"];
-  r.colour_classifier_ = std::string(colour["type"]);
-  r.colour_class_means_ = int(colour["class_means"]) != 0;
+  const std::string colour_where = manifest + ": colour_classifier";
+  model_file::checkKeys(colour, { "type", "metric", "class_means" }, colour_where);
+  r.colour_classifier_ = model_file::readString(colour, "type", colour_where);
+  r.colour_class_means_ = model_file::readInt(colour, "class_means", colour_where) != 0;
   if (r.colour_classifier_ != "svm" && r.colour_classifier_ != "hcomp")
     throw ModelError(manifest + ": colour_classifier type must be svm or hcomp");
-  std::vector<std::string> shapes;
-  fs["labels"] >> r.labels_;
-  fs["shapes"] >> shapes;
+  const std::string metric = model_file::readString(colour, "metric", colour_where);
+  r.labels_ = model_file::readNames(root, "labels", manifest);
+  const std::vector<std::string> shapes = model_file::readNames(root, "shapes", manifest);
   if (r.labels_.size() < 2 || shapes.size() != r.labels_.size())
     throw ModelError(manifest + ": needs two or more labels, each with a shape");
   for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -306,7 +313,7 @@ Recogniser Recogniser::load(const std::string& dir)
   }
   try
   {
-    r.colour_metric_ = metricFromName(colour["metric"]);
+    r.colour_metric_ = metricFromName(metric);
     r.shape_features_ = FeatureSet::read(fs["shape_features"]);
     r.colour_features_ = FeatureSet::read(fs["colour_features"]);
   }

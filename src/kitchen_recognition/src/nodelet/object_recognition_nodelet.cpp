@@ -7,6 +7,7 @@
 #include "kitchen_recognition/temporal_smoothing.h"
 
 #include <kitchen_msgs/ObjectArray.h>
+#include <kitchen_perception/ros/parameter_check.h>
 #include <kitchen_recognition/ObjectRecognitionConfig.h>
 
 #include <dynamic_reconfigure/server.h>
@@ -45,6 +46,15 @@ private:
   void onInit() override
   {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
+    XmlRpc::XmlRpcValue params;
+    const std::string problem = pnh.getParam("", params) ?
+                                    kitchen_perception::parameterProblem<Config>(params, { "queue_size" }, pnh.getNamespace()) :
+                                    "";
+    if (!problem.empty())
+    {
+      NODELET_FATAL("%s: not started: %s", getName().c_str(), problem.c_str());
+      return;
+    }
     queue_size_ = pnh.param("queue_size", 5);
 
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
@@ -52,6 +62,11 @@ private:
 
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<Config>>(reconfigure_mutex_, pnh);
     reconfigure_->setCallback([this](Config& config, uint32_t) { configure(config); });
+    if (!recogniser_)
+    {
+      NODELET_FATAL("%s: not started: %s", getName().c_str(), model_error_.c_str());
+      return;
+    }
 
     Policy policy(queue_size_);
     policy.setReset(true);  // a bag that loops sends the clock back: start pairing afresh, do not stall
@@ -98,7 +113,9 @@ private:
       }
       catch (const ModelError& e)
       {
-        NODELET_ERROR("%s%s", e.what(), recogniser_ ? "; keeping the previous model" : "");
+        model_error_ = e.what();
+        if (recogniser_)
+          NODELET_ERROR("%s; keeping the previous model", e.what());
       }
     }
     if (recogniser_)
@@ -224,6 +241,7 @@ private:
   std::mutex process_mutex_;  ///< guards everything below
   Config config_;
   std::string model_path_;
+  std::string model_error_;  ///< why the last model failed to load
   std::unique_ptr<Recogniser> recogniser_;
   TemporalSmoother smoother_;
 };

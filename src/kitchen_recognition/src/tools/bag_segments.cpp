@@ -9,7 +9,7 @@
 #include <sensor_msgs/CompressedImage.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <pcl/io/pcd_io.h>
+#include <kitchen_perception/pcd_file.h>
 
 #include <ctime>
 #include <iostream>
@@ -170,10 +170,7 @@ void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& o
         if (options.reference_dir != "none" && options.reference_dir != "true")
         {
           const std::string path = reference_dir + "/" + name + ".pcd";
-          kp::Cloud reference;
-          if (pcl::io::loadPCDFile(path, reference) < 0)
-            throw std::runtime_error("cannot read the reference cloud " + path);
-          state.pipeline->registrar().setGroundTruth(reference);
+          state.pipeline->registrar().setGroundTruth(*kp::loadPcd(path));
         }
       }
       frame.icp_frame = state.pipeline->registrar().refining();

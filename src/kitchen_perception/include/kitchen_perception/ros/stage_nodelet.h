@@ -4,6 +4,7 @@
 // messages and calls its library class.
 #pragma once
 
+#include "kitchen_perception/ros/parameter_check.h"
 #include "kitchen_perception/types.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -64,8 +65,11 @@ public:
   }
 
 protected:
-  /// Advertise the outputs, then subscribe (subscribe() / subscribeExact()).
+  /// Advertise the outputs, then subscribe (subscribe() / subscribeExact()). A file the
+  /// stage cannot start without throws (std::exception): the stage then does not run.
   virtual void setup() = 0;
+  /// The stage's private parameters that are not in its Config (frames, files...).
+  virtual std::vector<std::string> ownParameters() const { return {}; }
   /// A new Config arrived (from the reconfigure thread).
   virtual void reconfigured(const Config& /*config*/) {}
 
@@ -130,6 +134,17 @@ private:
   {
     nh_ = getNodeHandle();
     pnh_ = getPrivateNodeHandle();
+    // A bad site file stops the stage here, before dynamic_reconfigure would hide the problem.
+    XmlRpc::XmlRpcValue params;
+    std::vector<std::string> own_keys = ownParameters();
+    own_keys.insert(own_keys.end(), { "queue_size", "diagnostic_period" });
+    const std::string problem =
+        pnh_.getParam("", params) ? parameterProblem<Config>(params, own_keys, pnh_.getNamespace()) : "";
+    if (!problem.empty())
+    {
+      NODELET_FATAL("%s: not started: %s", getName().c_str(), problem.c_str());
+      return;
+    }
     pnh_.param("queue_size", queue_size_, 5);
 
     server_ = std::make_shared<dynamic_reconfigure::Server<Config>>(config_mutex_, pnh_);
@@ -147,7 +162,14 @@ private:
     // force_update: update() waits for the next period in ROS time, which a looping bag sets back.
     diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->force_update(); });
 
-    setup();
+    try
+    {
+      setup();
+    }
+    catch (const std::exception& e)
+    {
+      NODELET_FATAL("%s: not started: %s", getName().c_str(), e.what());
+    }
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
