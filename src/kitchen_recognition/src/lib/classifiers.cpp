@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -157,6 +158,9 @@ void Classifier::save(const std::string& path) const
 
 std::unique_ptr<Classifier> Classifier::load(const std::string& path)
 {
+  // Checked first: OpenCV would log a line of its own on stderr for a missing file.
+  if (!std::filesystem::is_regular_file(path))
+    throw ModelError("classifier file " + path + " is missing or unreadable");
   cv::FileStorage fs;
   try
   {
