@@ -65,6 +65,7 @@ private:
     if (!recogniser_)
     {
       NODELET_FATAL("%s: not started: %s", getName().c_str(), model_error_.c_str());
+      reconfigure_.reset();  // nothing left that looks like a running stage
       return;
     }
 

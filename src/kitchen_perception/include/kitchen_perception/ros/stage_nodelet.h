@@ -169,6 +169,8 @@ private:
     catch (const std::exception& e)
     {
       NODELET_FATAL("%s: not started: %s", getName().c_str(), e.what());
+      diagnostics_timer_.stop();
+      server_.reset();  // nothing left that looks like a running stage
     }
   }
 
