@@ -45,7 +45,7 @@ def master(tmp_path_factory):
         except OSError:
             assert time.monotonic() < deadline, "rosmaster did not start"
             time.sleep(0.1)
-    yield env, proxy
+    yield env
     process.terminate()
     process.wait(timeout=10)
 
@@ -103,12 +103,13 @@ def cases(folder):
     ]
 
 
-def published_under(proxy, namespace):
-    _, _, topics = proxy.getPublishedTopics("/test", namespace)
+def published_under(env, namespace):
+    # A proxy per call: one ServerProxy cannot be shared by the cases' threads.
+    _, _, topics = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"]).getPublishedTopics("/test", namespace)
     return [name for name, _ in topics if name.startswith(namespace + "/")]
 
 
-def run_case(env, proxy, folder, case_id, node, params, text):
+def run_case(env, folder, case_id, node, params, text):
     """(exit status or None if still running, log text, topics the node advertised)."""
     namespace = "/" + case_id.replace("-", "_")
     subprocess.run(["rosparam", "load", "-", namespace], input=yaml.safe_dump(params), text=True, env=env, check=True)
@@ -120,13 +121,13 @@ def run_case(env, proxy, folder, case_id, node, params, text):
     deadline = time.monotonic() + DEADLINE_S
     try:
         while time.monotonic() < deadline and process.poll() is None:
-            if text is None and published_under(proxy, namespace):
+            if text is None and published_under(env, namespace):
                 break
             if text is not None and "FATAL" in log.read_text(errors="replace"):
                 time.sleep(1.0)  # a stage that went on after its FATAL line would advertise now
                 break
             time.sleep(0.1)
-        return process.poll(), log.read_text(errors="replace"), published_under(proxy, namespace)
+        return process.poll(), log.read_text(errors="replace"), published_under(env, namespace)
     finally:
         if process.poll() is None:
             process.terminate()
@@ -135,11 +136,11 @@ def run_case(env, proxy, folder, case_id, node, params, text):
 
 @pytest.fixture(scope="module")
 def results(master, tmp_path_factory):
-    env, proxy = master
+    env = master
     folder = tmp_path_factory.mktemp("files")
     table = cases(folder)
     with ThreadPoolExecutor(max_workers=len(table)) as pool:
-        runs = {c[0]: pool.submit(run_case, env, proxy, folder, *c) for c in table}
+        runs = {c[0]: pool.submit(run_case, env, folder, *c) for c in table}
         return {case_id: (runs[case_id].result(), node, text) for case_id, node, _, text in table}
 
 
