@@ -45,8 +45,8 @@ def test_difference_is_symmetric_and_none_only_for_equal_states(a, b):
 
 
 @quick
-@given(states, states, event_ids)
-def test_two_added_events_are_more_than_one_difference(s, _, event):
+@given(states, event_ids)
+def test_two_added_events_are_more_than_one_difference(s, event):
     assert (s + event + event) - s == MORE_THAN_ONE
 
 
