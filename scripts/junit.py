@@ -2,8 +2,9 @@
 """JUnit XML helpers for scripts/test.
 
   junit.py record NAME EXIT_CODE LOG OUT.xml   one test case from a command's exit code and log
-  junit.py summary DIR                        count every test case under DIR (gtest, rostest,
-                                              pytest, lint files; not rostest's per-node rosunit-*), print
+  junit.py summary DIR                        count every test case under DIR (gtest, pytest, lint
+                                              files, the cases of rostest nodes' rosunit-* reports and
+                                              a rostest-* run that failed), print
                                               the reliability cases among them and
                                               'tests: N passed, N failed, N skipped', exit 1 on failures
 """
@@ -64,8 +65,6 @@ def reliability_counts(results_dir):
 def summary(results_dir):
     passed, failed, skipped, failures = 0, 0, 0, []
     for path in sorted(pathlib.Path(results_dir).rglob('*.xml')):
-        if path.name.startswith('rosunit-'):
-            continue  # a rostest node's own report: its verdict is already a test case of rostest-*.xml
         try:
             root = ET.parse(path).getroot()
         except ET.ParseError as error:
@@ -73,6 +72,11 @@ def summary(results_dir):
             failures.append(f'{path}: unreadable result file ({error})')
             continue
         for case in root.iter('testcase'):
+            # rostest-*.xml holds one case that passes whenever the test node wrote its report
+            # (rosunit-*.xml, one case per test, counted there); it fails only when the node did
+            # not (crashed, timed out), and only then is it counted.
+            if path.name.startswith('rostest-') and case.find('failure') is None and case.find('error') is None:
+                continue
             label = f"{case.get('classname', '')}.{case.get('name', '')} ({path.name})"
             if case.find('failure') is not None or case.find('error') is not None:
                 failed += 1

@@ -1,5 +1,6 @@
-"""scripts/junit.py, the counting of scripts/test: every case once, rostest by its own verdict,
-the reliability cases of issue 8 found by name."""
+"""scripts/junit.py, the counting of scripts/test: every case once, a rostest by its node's
+report (its own file passes whenever the node wrote one), the reliability cases of issue 8
+found by name."""
 import importlib.util
 import pathlib
 
@@ -21,9 +22,11 @@ def test_words_match_snake_and_camel_case_names_but_not_inside_words():
     assert not junit.holds_words("PipelineParamsTest ShippedDefaultsLoad", ("fault",))
 
 
-def test_summary_counts_rostest_once_and_reliability_cases_by_their_own_report(tmp_path, capsys):
-    write(tmp_path, "rostest-test_bad_input.xml", [("kitchen_perception", "bad_input", "")])
-    write(tmp_path, "rosunit-bad_input.xml", [("BadInput", "test_empty_cloud", ""), ("BadInput", "test_nan", "")])
+def test_summary_counts_rostest_by_its_node_report_and_reliability_cases_by_name(tmp_path, capsys):
+    write(tmp_path, "rostest-test_bad_input.xml", [("rostest.runner.RosTest", "testbad_input", "")])
+    write(tmp_path, "rosunit-bad_input.xml", [("BadInput", "test_empty_cloud", ""),
+                                              ("BadInput", "test_nan", "<failure message='no status'/>")])
+    write(tmp_path, "rostest-test_crashed.xml", [("rostest.runner.RosTest", "testcrashed", "<failure message='no results'/>")])
     write(tmp_path, "rosunit-fault_manager_respawn.xml", [("ManagerRespawn", "test_objects_again", "")])
     write(tmp_path, "pytest.xml", [("test_cli", "test_malformed_csv", ""), ("test_cli", "test_defaults", ""),
                                    ("test_cli", "test_skipped", "<skipped/>")])
@@ -31,4 +34,4 @@ def test_summary_counts_rostest_once_and_reliability_cases_by_their_own_report(t
     assert junit.summary(tmp_path) == 1
     lines = capsys.readouterr().out.splitlines()
     assert lines[-2] == "reliability: 3 bad inputs, 1 faults, 1 malformed files tried"
-    assert lines[-1] == "tests: 3 passed, 1 failed, 1 skipped"
+    assert lines[-1] == "tests: 4 passed, 3 failed, 1 skipped"

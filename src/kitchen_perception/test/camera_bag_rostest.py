@@ -26,6 +26,7 @@ MATCH_DISTANCE = 0.06  # m
 SKIP_FRAMES = 4        # the ICP frames (3) and one more
 FRAMES = 10
 MAX_CALIBRATION_ERROR = (0.005, 0.5)  # m, degrees
+BAG_RATE_HZ = 2.0
 
 
 def centre(obj):
@@ -50,7 +51,9 @@ class ObjectsMatchGroundTruth(unittest.TestCase):
         self.camera = rospy.get_param('~camera', 'cam2')
         self.detections = []
         self.truth = {}
-        rospy.Subscriber('/%s/object_segmentation/objects' % self.camera, ObjectArray, self.detections.append)
+        self.arrivals = []  # wall-clock time of each ObjectArray
+        rospy.Subscriber('/%s/object_segmentation/objects' % self.camera, ObjectArray,
+                         lambda msg: (self.detections.append(msg), self.arrivals.append(time.time())))
         rospy.Subscriber('/kitchen_sim/ground_truth/objects', ObjectArray,
                          lambda msg: self.truth.__setitem__(msg.header.stamp, msg))
 
@@ -101,6 +104,16 @@ class ObjectsMatchGroundTruth(unittest.TestCase):
         self.assertGreaterEqual(recall, 0.98)
         self.assertGreaterEqual(precision, 0.98)
         self.assertLessEqual(error, 0.01)
+
+    def test_objects_come_at_the_bag_rate(self):
+        """Every frame of the 2 Hz bag is processed once the ICP frames are over (wall clock, the
+        bag plays in real time)."""
+        self.wait_for_frames()
+        arrivals = self.arrivals[SKIP_FRAMES:]
+        rate = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0])
+        print('%s: %.2f object frames/s' % (self.camera, rate), file=sys.stderr)
+        self.assertGreaterEqual(rate, BAG_RATE_HZ - 0.6)
+        self.assertLessEqual(rate, BAG_RATE_HZ + 0.6)
 
     def test_calibration_matches_true_pose(self):
         """The registered camera frame on tf against the true one: world <- camN_true_link <- optical."""

@@ -9,6 +9,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+from kitchen_diagnostics.testing import now
 from kitchen_msgs.msg import Object, ObjectArray
 from sensor_msgs.msg import PointCloud2, PointField
 
@@ -49,7 +50,7 @@ class ObjectRecognitionTest(unittest.TestCase):
         deadline = rospy.Time.now() + rospy.Duration(40)
         stamps = []
         while len(received) < 2 and rospy.Time.now() < deadline and not rospy.is_shutdown():
-            stamps.append(rospy.Time.now())
+            stamps.append(now())  # whole microseconds: the cloud's PCL stamp keeps no more
             cloud, objects = synthetic_frame(stamps[-1])
             cloud_pub.publish(cloud)
             objects_pub.publish(objects)

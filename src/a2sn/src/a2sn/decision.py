@@ -78,8 +78,10 @@ def decide_trace(trace, alpha, beta):
 
 
 PARAMETERS_FILE = "decision.yaml"
-#: Keys of decision.yaml; gamma and trained are for information only.
-PARAMETER_KEYS = ("alpha", "beta", "decay", "rate_hz", "matching", "gamma", "trained")
+#: Keys of decision.yaml; gamma, trained and how the graphs were weighted and saw the
+#: perception (evaluation.training_perception) are for information only.
+PARAMETER_KEYS = ("alpha", "beta", "decay", "rate_hz", "matching", "gamma", "trained", "event_weights",
+                  "train_confusion", "train_copies")
 MATCHING_KEYS = ("mode", "missing_penalty", "count_repeats", "confusion")
 
 

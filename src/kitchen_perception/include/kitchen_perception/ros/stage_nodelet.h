@@ -163,8 +163,12 @@ private:
     catch (const std::exception& e)
     {
       NODELET_FATAL("%s: not started: %s", getName().c_str(), e.what());
-      diagnostics_timer_.stop();
-      server_.reset();  // nothing left that looks like a running stage
+      // Nothing left that looks like a running stage: no input, no status, no reconfigure.
+      sync_.reset();  // synchronizers before their subscribers
+      subscribers_.clear();
+      single_.shutdown();
+      health_.reset();
+      server_.reset();
     }
   }
 
