@@ -100,6 +100,8 @@ def cases(folder):
          "model_dri: unknown parameter"),
         ("a2sn-graph", "a2sn", {"graphs_dir": graphs_dir}, graph_file + ": graph: unknown key 'actoin'"),
         ("a2sn-no-graphs", "a2sn", {"graphs_dir": str(folder / "absent")}, str(folder / "absent") + ": not a directory"),
+        ("a2sn-wrong-type", "a2sn", {"graphs_dir": SHIPPED_GRAPHS, "max_objects": "many"},
+         "~max_objects must be an integer, got 'many'"),
     ]
 
 
@@ -146,7 +148,7 @@ def results(master, tmp_path_factory):
 
 CASE_IDS = ["site-file-shipped", "site-file-unknown-key", "site-file-wrong-type", "site-file-bool-type",
             "site-file-out-of-range", "ground-truth-missing", "ground-truth-garbage", "recognition-model",
-            "recognition-unknown-key", "a2sn-graph", "a2sn-no-graphs"]
+            "recognition-unknown-key", "a2sn-graph", "a2sn-no-graphs", "a2sn-wrong-type"]
 
 
 def test_the_case_count(tmp_path):

@@ -162,7 +162,7 @@ void breakIt(std::mt19937& rng, sensor_msgs::PointCloud2& msg)
   }
 }
 
-TEST(CloudFromMsg, WellFormedRandomLayoutsConvertToTheirValues)
+TEST(CloudFromMsgFuzz, WellFormedRandomLayoutsConvertToTheirValues)
 {
   std::mt19937 rng(20261213);
   Truth truth;
@@ -185,7 +185,7 @@ TEST(CloudFromMsg, WellFormedRandomLayoutsConvertToTheirValues)
   }
 }
 
-TEST(CloudFromMsg, BrokenMessagesAreRefusedWithAReason)
+TEST(CloudFromMsgFuzz, BrokenMessagesAreRefusedWithAReason)
 {
   std::mt19937 rng(8);
   Truth truth;
@@ -205,7 +205,7 @@ TEST(CloudFromMsg, BrokenMessagesAreRefusedWithAReason)
   }
 }
 
-TEST(CloudFromMsg, RandomBytesEverywhereNeverCrash)
+TEST(CloudFromMsgFuzz, RandomBytesEverywhereNeverCrash)
 {
   // Headers drawn with no structure at all: most are refused, the few accepted convert in bounds.
   std::mt19937 rng(99);

@@ -38,6 +38,18 @@ def _param(name, default=None):
     return None if value == "" else value
 
 
+def _typed_param(name, default, kind):
+    """~name as ``kind`` (int, float or bool); A2SNError naming the parameter when it is not one."""
+    value = _param(name, default)
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise A2SNError("~%s must be true or false, got %r" % (name, value))
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise A2SNError("~%s must be %s, got %r" % (name, "an integer" if kind is int else "a number", value))
+    return kind(value)
+
+
 def _box_bottom(obj):
     """Height of the lowest corner of an object's oriented box (z up)."""
     q, d = obj.pose.orientation, obj.dimensions
@@ -53,20 +65,20 @@ class ActionRecognitionNode:
         graphs_dir = _param("graphs_dir")  # when set, it wins over ~master_sequences
         graphs, params = load_graphs(
             graphs_dir=graphs_dir, master_sequences=None if graphs_dir else _param("master_sequences"),
-            train=int(_param("train", 5)), seed=int(_param("seed", 0)),
-            train_params=bool(_param("train_params", False)),
+            train=_typed_param("train", 5, int), seed=_typed_param("seed", 0, int),
+            train_params=_typed_param("train_params", False, bool),
             **{k: _param(k) for k in ("alpha", "beta", "decay", "rate_hz")})
         labels = _param("labels", {}) or {}
         if not isinstance(labels, dict):
             raise A2SNError("~labels must be a mapping from perception label to object name")
         thresholds = {k: _param(k) for k in EVENT_PARAMS}
         extractor = EventExtractor(graphs[0].objects, labels, **{k: v for k, v in thresholds.items() if v is not None})
-        self.recogniser = Recogniser(graphs, extractor, batch_period_s=float(_param("batch_period_s", 10.0)),
-                                     max_batch_age_s=float(_param("max_batch_age_s", 120.0)), **params)
+        self.recogniser = Recogniser(graphs, extractor, batch_period_s=_typed_param("batch_period_s", 10.0, float),
+                                     max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
         self.rate_hz = params["rate_hz"]
         self.frame_id = ""
         self.input_check = InputCheck(frame_id=_param("frame_id", "world") or "",
-                                      max_objects=int(_param("max_objects", 300)))
+                                      max_objects=_typed_param("max_objects", 300, int))
         self.health = InputHealth("input", self.diagnose_staleness)
         self.events_pub = rospy.Publisher("events", EventArray, queue_size=10)
         self.action_pub = rospy.Publisher("action", ActionState, queue_size=10)
@@ -77,7 +89,7 @@ class ActionRecognitionNode:
         self.plot_worker = None
         if self.plot_dir:
             os.makedirs(self.plot_dir, exist_ok=True)
-            self.plot_worker = PeriodicWorker(float(_param("plot_rate_hz", 0.2)), self.on_plot, rospy.is_shutdown,
+            self.plot_worker = PeriodicWorker(_typed_param("plot_rate_hz", 0.2, float), self.on_plot, rospy.is_shutdown,
                                               name="a2sn-plotter")
         # Subscribe last: a callback may come at once and needs everything above. Raw bytes, deserialized
         # in on_raw_objects: rospy drops a publisher's connection for good on a message it cannot deserialize.
