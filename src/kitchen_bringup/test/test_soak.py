@@ -20,6 +20,12 @@ def test_memory_growth_compares_medians_of_the_first_and_last_thirds():
     trend = memory_trend(samples)
     assert trend['/a']['growth_percent'] == pytest.approx(0.0)
     assert trend['/b']['growth_percent'] == pytest.approx(10.0)
+    assert trend['/a']['floor_growth_percent'] == pytest.approx(0.0)
+    assert trend['/b']['floor_growth_percent'] == pytest.approx(10.0)
+    plateau = memory_trend([{'minute': m, 'kib': {'/m': kib}} for m, kib in enumerate(
+        [1000, 1070, 1000, 1000, 1070, 1000, 1000, 1140, 1140]  # the allocator keeps a peak at the end
+    )])
+    assert plateau['/m']['growth_percent'] > 5.0 and plateau['/m']['floor_growth_percent'] == pytest.approx(0.0)
     gone = memory_trend([{'minute': 0, 'kib': {'/c': 500}}, {'minute': 1, 'kib': {}}, {'minute': 2, 'kib': {}}])
     assert gone['/c']['last_kib'] is None and gone['/c']['growth_percent'] is None
 

@@ -18,18 +18,24 @@ def rss_kib(pid):
     return None
 
 
+def _growth(before, after):
+    return None if not before or after is None else 100.0 * (after - before) / before
+
+
 def memory_trend(samples):
-    """[{minute, kib: {name: KiB}}] over the run -> {name: {first_kib, last_kib, growth_percent}}:
-    medians of the first and of the last third of the samples, since a camera manager's memory
-    swings by a frame's clouds (7-14 MB) with whatever is in flight when it is sampled."""
+    """[{minute, kib: {name: KiB}}] over the run -> {name: {first_kib, last_kib, growth_percent,
+    floor_growth_percent}}: medians of the first and of the last third of the samples, since a
+    camera manager's memory swings by a frame's clouds (7-14 MB) with whatever is in flight when
+    it is sampled; and the same for the minima of the thirds, the floor a leak would raise
+    (a peak the allocator keeps after frames in flight raises a median, not the floor)."""
     third = max(1, len(samples) // 3)
     out = {}
     for name in samples[0]['kib']:
         first = [s['kib'][name] for s in samples[:third] if s['kib'].get(name) is not None]
         last = [s['kib'][name] for s in samples[-third:] if s['kib'].get(name) is not None]
         before, after = (statistics.median(first) if first else None), (statistics.median(last) if last else None)
-        out[name] = {'first_kib': before, 'last_kib': after,
-                     'growth_percent': None if not before or after is None else 100.0 * (after - before) / before}
+        out[name] = {'first_kib': before, 'last_kib': after, 'growth_percent': _growth(before, after),
+                     'floor_growth_percent': _growth(min(first) if first else None, min(last) if last else None)}
     return out
 
 
