@@ -10,7 +10,12 @@
   <arg name="respawn" default="true" doc="restart a manager that dies; its nodelets' loaders see the broken bond, exit and load them again"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
-        respawn="$(arg respawn)"/>
+        respawn="$(arg respawn)">
+    <!-- Clouds (up to 7 MB) are mapped and unmapped one by one. glibc's own threshold rises
+         after the first frees and then serves them from the heap, which keeps the peak of the
+         clouds ever in flight at once as resident memory. -->
+    <env name="MALLOC_MMAP_THRESHOLD_" value="1048576"/>
+  </node>
 
   <group ns="$(arg camera)">
     <rosparam command="load" file="$(arg params)"/>
