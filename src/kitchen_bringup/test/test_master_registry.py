@@ -122,7 +122,8 @@ def test_watchdog_restores_once_when_another_master_process_answers():
     proxy.master = FakeMaster(pid=200)
     assert watchdog.step(1.0) == 3
     assert proxy.master.pubs == {"/kitchen/objects": {"/dispatcher"}}
-    assert "1 running nodes (1 gone)" in lines[-1]
+    assert any("1 running nodes (1 gone)" in line for line in lines)
+    assert lines[0].startswith("master_watchdog: snapshot of 2 nodes")
     assert watchdog.step(2.0) == 0  # the new snapshot is of the new master
 
 
@@ -160,8 +161,8 @@ def ros_env():
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, PATH="/usr/bin:" + os.environ["PATH"])
     processes = []
 
-    def start(*command):
-        processes.append(subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    def start(*command, stdout=subprocess.PIPE):
+        processes.append(subprocess.Popen(command, env=env, stdout=stdout, stderr=subprocess.STDOUT,
                                           start_new_session=True))
         return processes[-1]
 
@@ -187,7 +188,7 @@ def publishers_of(master, topic):
     return [nodes for name, nodes in publishers if name == topic]
 
 
-def test_fault_master_restart_a_new_subscriber_finds_the_running_publisher(ros_env):
+def test_fault_master_restart_a_new_subscriber_finds_the_running_publisher(ros_env, tmp_path):
     port, env, start = ros_env
     master = ServerProxy(env["ROS_MASTER_URI"])
     first_master = start("rosmaster", "--core", "-p", str(port))
@@ -195,14 +196,16 @@ def test_fault_master_restart_a_new_subscriber_finds_the_running_publisher(ros_e
     master.setParam("/test", "/site/table_height", 0.74)
     start("rostopic", "pub", "-r", "5", "/chatter", "std_msgs/String", "data: hello")
     assert wait_until(lambda: publishers_of(master, "/chatter"), 15), "the publisher did not register"
-    watchdog = start("/usr/bin/python3", SCRIPT, "--poll", "0.2", "--snapshot-period", "0.5")
-    time.sleep(2.0)  # at least one snapshot with the publisher
+    log = tmp_path / "watchdog.log"
+    with open(log, "w") as out:
+        start("/usr/bin/python3", SCRIPT, "--poll", "0.2", "--snapshot-period", "0.5", stdout=out)
+    assert wait_until(lambda: "snapshot of" in log.read_text(), 15), "the watchdog took no snapshot"
 
     os.killpg(first_master.pid, signal.SIGKILL)
     first_master.wait()
     start("rosmaster", "--core", "-p", str(port))
     assert wait_until(lambda: publishers_of(master, "/chatter"), 15), \
-        "the new master never learnt of /chatter: %s" % watchdog.stdout.read1().decode()
+        "the new master never learnt of /chatter: %s" % log.read_text()
     assert master.getParam("/test", "/site/table_height")[2] == 0.74
     echo = subprocess.run(["rostopic", "echo", "-n", "1", "/chatter"], env=env, capture_output=True, text=True,
                           timeout=20)

@@ -141,8 +141,10 @@ class MasterWatchdog:
             self.snapshot_time = -float("inf")
         if now - self.snapshot_time >= self.snapshot_period_s:
             try:
-                self.snapshot = take_snapshot(self.master)
-                self.snapshot_time = now
+                snapshot = take_snapshot(self.master)
             except (OSError, MasterError):  # the master went away while asked: keep the last snapshot
-                pass
+                return restored
+            if self.snapshot is None or snapshot.summary() != self.snapshot.summary():
+                self.log("master_watchdog: snapshot of %s" % snapshot.summary())
+            self.snapshot, self.snapshot_time = snapshot, now
         return restored
