@@ -126,7 +126,13 @@ def run_case(env, folder, case_id, node, params, text):
             if text is None and published_under(env, namespace):
                 break
             if text is not None and "FATAL" in log.read_text(errors="replace"):
-                time.sleep(1.0)  # a stage that went on after its FATAL line would advertise now
+                if node == "a2sn":  # it must exit: wait for that, within the deadline
+                    try:
+                        process.wait(timeout=max(0.0, deadline - time.monotonic()))
+                    except subprocess.TimeoutExpired:
+                        pass
+                else:
+                    time.sleep(1.0)  # a stage that went on after its FATAL line would advertise now
                 break
             time.sleep(0.1)
         return process.poll(), log.read_text(errors="replace"), published_under(env, namespace)
