@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from . import benchmark, evaluation, oracle, plotting
+from . import benchmark, classifiers, evaluation, oracle, plotting
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
 from .errors import A2SNError
@@ -358,6 +358,18 @@ def cmd_oracle(args):
     return 0
 
 
+def cmd_classifiers(args):
+    result = classifiers.classifiers_protocol(args.sequences, args.leave_one_group_out, args.rate, _progress(args))
+    print("%d recordings, leave-one-group-out by %s; forced choice after" % (result["n_tests"], args.leave_one_group_out))
+    print("%-38s %7s %7s %7s %7s" % ("classifier", "25 %", "50 %", "75 %", "end"))
+    for r in result["classifiers"]:
+        print("%-38s %5.1f %% %5.1f %% %5.1f %% %5.1f %%" % (r["name"], *(100 * r[k] for k in (
+            "accuracy_at_25", "accuracy_at_50", "accuracy_at_75", "accuracy_at_end"))))
+    print("wrong at the end for every classifier: %s" % (", ".join(result["missed_at_end_by_all"]) or "none"))
+    _write_json(args.json, result)
+    return 0
+
+
 # ---------------------------------------------------------------- bench, convert
 def cmd_bench(args):
     if args.max_graphs < 1 or args.nodes_per_graph < 2 or args.repeats < 1 or args.reference_repeats < 1:
@@ -457,6 +469,15 @@ def build_parser():
     g.add_argument("--confusion", metavar="FILE")
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_oracle)
+
+    p = sub.add_parser("classifiers", help="how far recordings' events separate the actions: standard "
+                                          "classifiers, leave-one-group-out")
+    p.add_argument("--sequences", metavar="CSV", required=True, help="labelled sequences")
+    p.add_argument("--leave-one-group-out", metavar="COLUMN_OR_RULE", required=True,
+                   help="a CSV column (subject) or regex:PATTERN on the sequence name")
+    p.add_argument("--rate", type=float, default=evaluation.DEFAULT_RATE_HZ, help="ticks per second (default 1)")
+    p.add_argument("--json", metavar="OUT")
+    p.set_defaults(func=cmd_classifiers)
 
     p = sub.add_parser("bench", help="update time against graphs and nodes (thesis Fig 15.3)")
     p.add_argument("--json", metavar="OUT")
