@@ -16,7 +16,7 @@ def diamond():
 
 
 def test_update_step_computed_by_hand(diamond):
-    diamond.graph.edges[1, 3]["weight"] = 2.0
+    diamond.graph.edges[1, 3, 41]["weight"] = 2.0
     pool = Pool([diamond], decay=0.9)
     pool.update_events([31])
     pool.update()

@@ -3,6 +3,7 @@ import pytest
 import yaml
 
 from a2sn.errors import A2SNError
+from a2sn.engine import Pool
 from a2sn.graph import A2SNGraph, load_graph_dir
 from a2sn.state import State
 
@@ -65,6 +66,22 @@ def test_different_final_states_are_merged_into_one_end_node():
     assert g.graph.nodes[end]["state"] == State([11, 12, 21, 22])
 
 
+def test_a_node_enters_the_end_node_by_each_final_event_it_led_to():
+    # Both sequences end one event after the state {11}: by 12 or by 21.
+    g = A2SNGraph.from_sequences([[11, 12], [11, 21]], "x")
+    entering = sorted((u, key) for u, _, key in g.graph.in_edges(g.end_node, keys=True))
+    assert entering == [(g.node_of(State([11])), 12), (g.node_of(State([11])), 21)]
+    assert all(d["factor"] == 0.5 for _, _, d in g.graph.in_edges(g.end_node, data=True))
+    h = A2SNGraph.from_dict(g.to_dict())
+    assert nx.utils.graphs_equal(g.graph, h.graph)
+    pool = Pool([g], decay=0.5)
+    pool.update_events([11])
+    pool.update()
+    pool.update_events([11, 21])  # the second final event alone reaches the end node
+    pool.update()
+    assert pool.values(0)[g.end_node] > 0
+
+
 @pytest.mark.parametrize("new, parent, event, message", [
     (State([31]), State([31]), None, "equals its parent"),
     (State([31, 41, 61]), State([31]), None, "more than one event"),
@@ -103,13 +120,13 @@ def test_graph_without_events_cannot_end():
 # ------------------------------------------------------------------ YAML
 def test_yaml_round_trip_keeps_structure_and_attributes(tmp_path):
     g = A2SNGraph.from_sequences(COFFEE, "coffee", ["a", "b", "c"])
-    g.graph.edges[0, 1]["weight"] = 2.5
+    g.graph.edges[0, 1, 31]["weight"] = 2.5
     path = str(tmp_path / "coffee.yaml")
     g.export(path)
     h = A2SNGraph.load(path)
     assert h.action == "coffee" and h.objects == ["a", "b", "c"] and h.end_node == g.end_node
     assert nx.utils.graphs_equal(g.graph, h.graph)
-    assert h.graph.edges[0, 1]["weight"] == 2.5
+    assert h.graph.edges[0, 1, 31]["weight"] == 2.5
 
 
 def broken(tmp_path, change):

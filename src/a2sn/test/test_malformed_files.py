@@ -126,15 +126,38 @@ CSV_CASES = [
     ("empty-object", CSV.replace("s2,tea,milk", "s2,tea,"), "empty sequence, action or object"),
 ]
 
+CONFUSION = """labels: [mug, milk_brand]
+objects: {milk_brand: milk}
+matrix:
+  - [0.9, 0.1]
+  - [0.2, 0.8]
+"""
+CONFUSION_CASES = [
+    ("missing", None, "cannot read"),
+    ("empty", "", "needs 'labels' and 'matrix'"),
+    ("truncated", CONFUSION[:50], "invalid YAML"),
+    ("binary", BINARY, "not UTF-8"),
+    ("duplicate-key", CONFUSION + "labels: [mug]\n", "duplicate key 'labels'"),
+    ("unknown-key", CONFUSION + "normalise: true\n", "unknown key 'normalise'"),
+    ("label-twice", CONFUSION.replace("milk_brand]", "mug]"), "label 'mug' is given twice"),
+    ("objects-misspelt-label", CONFUSION.replace("{milk_brand:", "{milkbrand:"), "maps 'milkbrand'"),
+    ("objects-number", CONFUSION.replace("milk_brand: milk}", "milk_brand: 3}"), "to an object name"),
+    ("entry-string", CONFUSION.replace("0.9,", "'0.9',"), "square list of rows of numbers"),
+    ("entry-nan", CONFUSION.replace("0.9,", ".nan,"), "square list of rows of numbers"),
+    ("ragged", CONFUSION.replace("[0.2, 0.8]", "[0.2]"), "must be 2 x 2"),
+    ("negative", CONFUSION.replace("0.1]", "-0.1]"), "must be 2 x 2, >= 0"),
+    ("empty-row", CONFUSION.replace("[0.2, 0.8]", "[0, 0]"), "no empty row"),
+]
 
 CASES = ([("graph",) + c for c in GRAPH_CASES] + [("decision",) + c for c in DECISION_CASES]
-         + [("master",) + c for c in MASTER_CASES] + [("csv",) + c for c in CSV_CASES])
+         + [("master",) + c for c in MASTER_CASES] + [("csv",) + c for c in CSV_CASES]
+         + [("confusion",) + c for c in CONFUSION_CASES])
 CASE_IDS = ["%s-%s" % (kind, case) for kind, case, _, _ in CASES]
 
 
 def test_the_case_count():
     """README: the number of malformed files this suite tries."""
-    assert len(CASES) == 59
+    assert len(CASES) == 73
 
 
 def write(path, content):
@@ -162,6 +185,10 @@ def command(kind, folder, content):
     if kind == "decision":
         graphs = graph_dir(folder, dump(graph_doc()), content)
         return plot(graphs), str(graphs / "decision.yaml")
+    if kind == "confusion":
+        path = write(folder / "confusion.yaml", content)
+        return ["evaluate", "--master-sequences", write(folder / "master.yaml", MASTER), "--tests", "2",
+                "--confusion", path], path
     option, name = {"master": ("--master-sequences", "master.yaml"), "csv": ("--sequences", "sequences.csv")}[kind]
     path = write(folder / name, content)
     return ["build", option, path, "--out", str(folder / "out")], path
@@ -185,6 +212,9 @@ def test_the_valid_files_are_accepted(tmp_path):
     for option, name, content in (("--master-sequences", "m.yaml", MASTER), ("--sequences", "s.csv", CSV)):
         result = a2sn("build", option, write(tmp_path / name, content), "--out", str(tmp_path / ("out_" + name)))
         assert result.returncode == 0, result.stderr
+    result = a2sn("evaluate", "--master-sequences", write(tmp_path / "m.yaml", MASTER), "--tests", "2",
+                  "--confusion", write(tmp_path / "c.yaml", CONFUSION))
+    assert result.returncode == 0, result.stderr
 
 
 @pytest.mark.parametrize("case_id, text", [(i, c[3]) for i, c in zip(CASE_IDS, CASES)], ids=CASE_IDS)

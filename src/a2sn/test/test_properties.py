@@ -71,7 +71,7 @@ def test_built_graph_keeps_the_a2sn_invariants(seqs):
     # factor = 1 / (edges entering the destination): the factors into every node sum to 1.
     for v in g:
         if v != A2SNGraph.START:
-            assert abs(sum(g.edges[u, v]["factor"] for u in g.predecessors(v)) - 1) < 1e-12
+            assert abs(sum(d["factor"] for _, _, d in g.in_edges(v, data=True)) - 1) < 1e-12
     assert all(d["weight"] == 1.0 for _, _, d in g.edges(data=True))
     for u, v, d in g.edges(data=True):
         assert g.nodes[u]["depth"] < g.nodes[v]["depth"]

@@ -2,7 +2,9 @@
 
 Nodes are states (multisets of events), edges are the event (``trigger``) that turns the
 source state into the destination state. Node attributes: ``state``, ``depth``, ``end``;
-edge attributes: ``trigger``, ``weight``, ``factor``. A graph is built (``add_node_by_*``,
+edge attributes: ``trigger``, ``weight``, ``factor``. The networkx graph is a MultiDiGraph
+keyed by trigger (``g.edges[u, v, trigger]``): a node can enter the end node by several
+events (see ``end``). A graph is built (``add_node_by_*``,
 ``+=``), then ``end()``-ed, after which it is read-only and can be run by engine.Pool.
 """
 import glob
@@ -22,14 +24,14 @@ EDGE_KEYS = ("source", "target", "trigger", "weight", "factor")
 
 
 class A2SNGraph:
-    """One action's A2SN: a networkx DiGraph with one start node and, once ended, one end node."""
+    """One action's A2SN: a networkx MultiDiGraph with one start node and, once ended, one end node."""
 
     START = 0
 
     def __init__(self, action="", objects=None):
         self.action = action
         self.objects = list(objects) if objects is not None else None
-        self.graph = nx.DiGraph()
+        self.graph = nx.MultiDiGraph()
         self.graph.add_node(self.START, state=State(), depth=0, end=False)
         self._node_of = {State(): self.START}
         self.latest_state = State()
@@ -86,8 +88,8 @@ class A2SNGraph:
             self.graph.add_node(node, state=new_state, depth=len(new_state), end=False)
             self._node_of[new_state] = node
         parent = self._node_of[parent_state]
-        if not self.graph.has_edge(parent, node):
-            self.graph.add_edge(parent, node, trigger=diff, weight=1.0, factor=1.0)
+        if not self.graph.has_edge(parent, node, diff):
+            self.graph.add_edge(parent, node, diff, trigger=diff, weight=1.0, factor=1.0)
         self.latest_state = new_state
         return node
 
@@ -112,7 +114,8 @@ class A2SNGraph:
 
         When the sequences end in different states their final nodes are merged into one end
         node (thesis §12.2: "merging the beginning and final state of each sequence"); its
-        state is the union of theirs and its depth the longest path from the start.
+        state is the union of theirs and its depth the longest path from the start. A node
+        that led to several final nodes enters the end node by each of their events.
         """
         self._check_building()
         g = self.graph
@@ -126,9 +129,8 @@ class A2SNGraph:
             end = max(g.nodes) + 1
             g.add_node(end, state=union, depth=0, end=True)
             for n in sinks:
-                for parent in list(g.predecessors(n)):
-                    if not g.has_edge(parent, end):
-                        g.add_edge(parent, end, **g.edges[parent, n])
+                for parent, _, trigger, data in list(g.in_edges(n, keys=True, data=True)):
+                    g.add_edge(parent, end, trigger, **data)
                 g.remove_node(n)
         else:
             end = sinks[0]
@@ -171,7 +173,8 @@ class A2SNGraph:
         doc["nodes"] = [dict(id=n, depth=g.nodes[n]["depth"], state=g.nodes[n]["state"].events,
                              **({"end": True} if g.nodes[n]["end"] else {})) for n in sorted(g.nodes)]
         doc["edges"] = [dict(source=u, target=v, trigger=d["trigger"], weight=float(d["weight"]),
-                             factor=float(d["factor"])) for u, v, d in sorted(g.edges(data=True))]
+                             factor=float(d["factor"])) for u, v, _, d in sorted(g.edges(keys=True, data=True),
+                                                                      key=lambda edge: edge[:3])]
         return doc
 
     def export(self, path):
@@ -201,7 +204,7 @@ class A2SNGraph:
         if objects is not None and not (isinstance(objects, list) and all(isinstance(o, str) for o in objects)):
             raise A2SNError("'objects' must be a list of names")
         self = cls(doc["action"], objects)
-        g = nx.DiGraph()
+        g = nx.MultiDiGraph()
         if not isinstance(doc["nodes"], list) or not isinstance(doc["edges"], list):
             raise A2SNError("'nodes' and 'edges' must be lists")
         for item in doc["nodes"]:
@@ -226,14 +229,14 @@ class A2SNGraph:
                 raise A2SNError("edge %r->%r: unknown node" % (u, v))
             where = "edge %d->%d" % (u, v)
             reject_unknown_keys(item, EDGE_KEYS, where)
-            if g.has_edge(u, v):
-                raise A2SNError("%s: given twice" % where)
             if not _is_event(item["trigger"]):
                 raise A2SNError("%s: trigger must be an event id" % where)
+            if g.has_edge(u, v, item["trigger"]):
+                raise A2SNError("%s: given twice with trigger %d" % (where, item["trigger"]))
             weight, factor = item["weight"], item["factor"]
             if not (is_number(weight) and weight >= 0 and is_number(factor) and 0 < factor <= 1):
                 raise A2SNError("%s: need weight >= 0 and 0 < factor <= 1" % where)
-            g.add_edge(u, v, trigger=item["trigger"], weight=float(weight), factor=float(factor))
+            g.add_edge(u, v, item["trigger"], trigger=item["trigger"], weight=float(weight), factor=float(factor))
         _validate_structure(g)
         self.graph = g
         self._node_of = {data["state"]: n for n, data in g.nodes(data=True)}
@@ -275,8 +278,8 @@ def set_edge_factors(g):
     """factor = 1 / (number of edges entering the destination), thesis §13.2.1."""
     for v in g.nodes:
         n_in = g.in_degree(v)
-        for u in g.predecessors(v):
-            g.edges[u, v]["factor"] = 1.0 / n_in
+        for _, _, data in g.in_edges(v, data=True):
+            data["factor"] = 1.0 / n_in
 
 
 def _validate_structure(g):

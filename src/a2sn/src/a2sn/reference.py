@@ -15,7 +15,7 @@ class NetworkxPool:
     def __init__(self, graphs, decay=0.9):
         self.decay = check_decay(decay)
         self.actions = [g.action for g in graphs]
-        self.graphs = [nx.DiGraph(g.graph) for g in graphs]
+        self.graphs = [nx.MultiDiGraph(g.graph) for g in graphs]
         self._active = set()
         self.reset()
 
