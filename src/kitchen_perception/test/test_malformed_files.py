@@ -51,6 +51,18 @@ def with_header(old, new):
     return PCD.replace(old, new, 1)
 
 
+def compressed_with_more_points():
+    """The site's binary_compressed cloud, its header claiming twice its points: PCL only
+    warns and keeps the header's size, so its data would be read past the end."""
+    with open(GROUND_TRUTH, "rb") as f:
+        cloud = f.read()
+    header = cloud[:cloud.index(b"DATA binary_compressed\n")].decode()
+    points = int(header.split("POINTS ")[1].split("\n")[0])
+    doubled = header.replace("WIDTH %d" % points, "WIDTH %d" % (2 * points)).replace(
+        "POINTS %d" % points, "POINTS %d" % (2 * points))
+    return doubled.encode() + cloud[len(header):]
+
+
 # (case id, file content or None for a missing file, text the error line must contain)
 PARAMS_CASES = [
     ("missing", None, "cannot read the file"),
@@ -84,12 +96,13 @@ PCD_CASES = [
     ("rgb-int16", with_header("SIZE 4 4 4 4\nTYPE F F F U", "SIZE 4 4 4 2\nTYPE F F F I"), "field 'rgb' must be one uint32"),
     ("no-points", HEADER.replace("WIDTH 80", "WIDTH 0").replace("POINTS 4800", "POINTS 0"), "no points"),
     ("points-mismatch", with_header("POINTS 4800", "POINTS 9000"), "not a valid PCD file"),
+    ("compressed-more-points", compressed_with_more_points(), "fewer points than the header says"),
 ]
 
 
 def test_the_case_count():
     """README: the number of malformed files this suite tries."""
-    assert len(PARAMS_CASES) + len(PCD_CASES) == 27
+    assert len(PARAMS_CASES) + len(PCD_CASES) == 28
 
 
 def segment_pcd(*argv):

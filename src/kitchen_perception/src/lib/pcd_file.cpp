@@ -56,6 +56,10 @@ Cloud::Ptr loadPcd(const std::string& path, std::vector<std::uint32_t>* labels)
   pcl::PCLPointCloud2 blob;
   if (pcl::PCDReader().read(path, blob) < 0)
     throw InputError(path + ": not a valid PCD file (bad header, or data truncated)");
+  // PCL only warns when binary_compressed data holds fewer points than the header says, and
+  // keeps the header's width and height: converting that cloud would read past its data.
+  if (blob.data.size() < std::size_t(blob.row_step) * blob.height)
+    throw InputError(path + ": not a valid PCD file (the data holds fewer points than the header says)");
   if (blob.width * blob.height == 0)
     throw InputError(path + ": the cloud has no points");
   using pcl::PCLPointField;
