@@ -35,12 +35,14 @@ generate_dynamic_reconfigure_options(
   cfg/ObjectSegmentation.cfg
 )
 
+# The ROS-free library first: cmake/kitchen_perception-extras.cmake exports it alone.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
   CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs message_filters nodelet
                  pcl_conversions pcl_ros roscpp sensor_msgs visualization_msgs
   DEPENDS EIGEN3 OpenCV PCL
+  CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
 
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})

@@ -41,7 +41,8 @@ catkin_package(
 
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
-# ROS-free library: descriptors, classifiers, recogniser, dataset reading, evaluation.
+# ROS-free library: descriptors, classifiers, recogniser, dataset reading, evaluation. It
+# reads PCD files with kitchen_perception's checked loader (its ROS-free library alone).
 add_library(${PROJECT_NAME}
   src/lib/classifiers.cpp
   src/lib/dataset.cpp
@@ -53,7 +54,7 @@ add_library(${PROJECT_NAME}
   src/lib/segment_labelling.cpp
   src/lib/temporal_smoothing.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${kitchen_perception_LIBRARY} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
 # Command-line tools (no ROS master needed). The bag reader runs
 # kitchen_perception's segmentation on kitchen_sim bags (rosbag API, no roscore).

@@ -36,7 +36,9 @@ struct DatasetView
 /// unreadable JSON file or a missing key.
 std::vector<DatasetView> readDataset(const std::string& dir);
 
-/// The view's organized cloud. Throws std::runtime_error when unreadable.
+/// The view's organized cloud, read with kitchen_perception::loadPcd: throws
+/// kitchen_perception::InputError (a std::invalid_argument) "<path>: <problem>" for a
+/// missing, empty, truncated or malformed file.
 Cloud::Ptr loadCloud(const DatasetView& view);
 
 }  // namespace kitchen_recognition

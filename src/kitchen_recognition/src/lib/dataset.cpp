@@ -1,6 +1,6 @@
 #include "kitchen_recognition/dataset.h"
 
-#include <pcl/io/pcd_io.h>
+#include <kitchen_perception/pcd_file.h>
 
 #include <opencv2/core.hpp>
 
@@ -80,10 +80,7 @@ std::vector<DatasetView> readDataset(const std::string& dir)
 
 Cloud::Ptr loadCloud(const DatasetView& view)
 {
-  Cloud::Ptr cloud(new Cloud);
-  if (pcl::io::loadPCDFile(view.cloud_path, *cloud) != 0)
-    throw std::runtime_error("cannot read the cloud " + view.cloud_path);
-  return cloud;
+  return kitchen_perception::loadPcd(view.cloud_path);
 }
 
 }  // namespace kitchen_recognition

@@ -73,8 +73,7 @@ int main(int argc, char** argv)
   }
   catch (const std::exception& e)
   {
-    std::cerr << "bench_recognition: " << e.what() << "\n";
-    return 1;
+    return tools::reportFailure("bench_recognition", e);
   }
   return 0;
 }

@@ -14,8 +14,7 @@
 #include "kitchen_recognition/recogniser.h"
 #include "kitchen_recognition/temporal_smoothing.h"
 
-#include <pcl/common/io.h>
-#include <pcl/io/pcd_io.h>
+#include <kitchen_perception/pcd_file.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -27,6 +26,7 @@
 #include <set>
 
 using namespace kitchen_recognition;
+namespace kp = kitchen_perception;
 
 namespace
 {
@@ -458,15 +458,15 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
 }
 
 /// Table plane normal of an mOSD scene (labels 1..9), pointing to the camera.
-Eigen::Vector3f tableUp(const pcl::PointCloud<pcl::PointXYZRGBL>& cloud, const std::string& where)
+Eigen::Vector3f tableUp(const Cloud& cloud, const std::vector<std::uint32_t>& labels, const std::string& where)
 {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   std::size_t n = 0;
-  for (const auto& p : cloud)
-    if (p.label >= 1 && p.label <= 9 && std::isfinite(p.z))
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (labels[i] >= 1 && labels[i] <= 9 && std::isfinite(cloud[i].z))
     {
-      const Eigen::Vector3d q(p.x, p.y, p.z);
+      const Eigen::Vector3d q(cloud[i].x, cloud[i].y, cloud[i].z);
       mean += q;
       scatter += q * q.transpose();
       ++n;
@@ -489,23 +489,22 @@ int evaluateMosd(const tools::Options& options, const Recogniser& recogniser)
   for (int scene = 0; scene <= 44; ++scene)
   {
     const std::string path = dir + "/learn" + std::to_string(scene) + ".pcd";
-    pcl::PointCloud<pcl::PointXYZRGBL> labelled;
-    if (pcl::io::loadPCDFile(path, labelled) != 0)
-      throw std::runtime_error("cannot read " + path);
-    Cloud cloud;
-    pcl::copyPointCloud(labelled, cloud);
-    const Eigen::Vector3f up = tableUp(labelled, path);
+    std::vector<std::uint32_t> labels;
+    const Cloud::Ptr cloud = kp::loadPcd(path, &labels);
+    if (labels.size() != cloud->size())
+      throw InputError(path + ": no 'label' field (the mOSD scenes label every pixel)");
+    const Eigen::Vector3f up = tableUp(*cloud, labels, path);
     std::map<std::uint32_t, std::vector<int>> objects;  // object id (label / 10) -> pixels
-    for (std::size_t i = 0; i < labelled.size(); ++i)
-      if (labelled[i].label >= 20)
-        objects[labelled[i].label / 10].push_back(int(i));
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] >= 20)
+        objects[labels[i] / 10].push_back(int(i));
     const std::string truth = shapeName(scene <= 32 ? Shape::kBox : Shape::kCylinder);
     for (const auto& [id, indices] : objects)
     {
       const double start = tools::nowMs();
       try
       {
-        const Recognition r = recogniser.recognise(cloud, indices, up);
+        const Recognition r = recogniser.recognise(*cloud, indices, up);
         times.push_back(tools::nowMs() - start);
         matrix.add(truth, shapeName(likelierShape(r.shape_probabilities)));
       }
@@ -552,7 +551,6 @@ int main(int argc, char** argv)
   }
   catch (const std::exception& e)
   {
-    std::cerr << "evaluate_recognition: " << e.what() << "\n";
-    return 1;
+    return tools::reportFailure("evaluate_recognition", e);
   }
 }

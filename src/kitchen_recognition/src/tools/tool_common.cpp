@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <numeric>
+#include <stdexcept>
 
 namespace kitchen_recognition
 {
@@ -101,6 +102,12 @@ double nowMs()
 {
   using namespace std::chrono;
   return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+int reportFailure(const std::string& program, const std::exception& e)
+{
+  std::cerr << program << ": " << e.what() << "\n";
+  return dynamic_cast<const std::invalid_argument*>(&e) ? 2 : 1;
 }
 
 }  // namespace tools

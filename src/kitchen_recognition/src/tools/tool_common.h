@@ -1,6 +1,7 @@
-// Shared by the command-line tools: option parsing and timing statistics.
+// Shared by the command-line tools: option parsing, timing statistics and the exit status.
 #pragma once
 
+#include <exception>
 #include <map>
 #include <set>
 #include <string>
@@ -45,6 +46,12 @@ Timing summarise(std::vector<double> milliseconds);
 
 /// Monotonic clock in milliseconds.
 double nowMs();
+
+/// Prints "<program>: <what>" as the one stderr line of a tool stopped by `e` and returns
+/// its exit status: 2 for input it cannot use (std::invalid_argument, the base of both
+/// kitchen_recognition's and kitchen_perception's InputError: a malformed PCD file, say),
+/// 1 for any other failure.
+int reportFailure(const std::string& program, const std::exception& e);
 
 }  // namespace tools
 }  // namespace kitchen_recognition

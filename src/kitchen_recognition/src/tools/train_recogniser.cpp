@@ -187,8 +187,7 @@ int main(int argc, char** argv)
   }
   catch (const std::exception& e)
   {
-    std::cerr << "train_recogniser: " << e.what() << "\n";
-    return 1;
+    return tools::reportFailure("train_recogniser", e);
   }
   return 0;
 }
