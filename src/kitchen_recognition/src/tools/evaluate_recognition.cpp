@@ -93,21 +93,32 @@ cv::FileStorage openJson(const std::string& path)
   return fs;
 }
 
+/// What --errors and --temporal ask for, set up alike for the dataset and the bag evaluation:
+/// the CSV of the misses (open, with its header row, only with --errors) and the smoothing.
+struct OptionalOutputs
+{
+  OptionalOutputs(const tools::Options& options, const std::string& csv_header) : temporal(options.has("temporal"))
+  {
+    if (options.has("errors"))
+    {
+      errors.open(options.get("errors"));
+      errors << csv_header << "\n";
+    }
+    smoothing.weight = float(options.number("temporal", 0.5));
+  }
+
+  std::ofstream errors;
+  bool temporal;
+  TemporalSmoothingParams smoothing;
+};
+
 int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
 {
   const float min_visibility = float(options.number("min-visibility", 0.5));
   const std::vector<DatasetView> views = readDataset(options.get("dataset"));
   ConfusionMatrix matrix(recogniser.objectLabels()), smoothed_matrix(recogniser.objectLabels());
   ConfusionMatrix shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) });
-  std::ofstream errors;
-  if (options.has("errors"))
-  {
-    errors.open(options.get("errors"));
-    errors << "view,truth,predicted,label_confidence,p_box,p_cylinder,points,visibility\n";
-  }
-  const bool temporal = options.has("temporal");
-  TemporalSmoothingParams smoothing;
-  smoothing.weight = float(options.number("temporal", 0.5));
+  OptionalOutputs outputs(options, "view,truth,predicted,label_confidence,p_box,p_cylinder,points,visibility");
 
   // Frames of one scene and camera in time order, so that smoothing sees a sequence.
   std::map<std::pair<int, std::string>, std::vector<const DatasetView*>> sequences;
@@ -118,7 +129,7 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
   for (auto& [key, frames] : sequences)
   {
     std::sort(frames.begin(), frames.end(), [](auto* a, auto* b) { return a->time < b->time; });
-    TemporalSmoother smoother(smoothing);
+    TemporalSmoother smoother(outputs.smoothing);
     for (const DatasetView* view : frames)
     {
       const Cloud::Ptr cloud = loadCloud(*view);
@@ -141,17 +152,17 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
           const Recognition& r = results.back();
           matrix.add(object.label, r.label);
           shapes.add(shapeName(recogniser.shapeOf(object.label)), shapeName(likelierShape(r.shape_probabilities)));
-          if (errors.is_open() && r.label != object.label)
-            errors << view->json_path << "," << object.label << "," << r.label << "," << r.label_confidence << ","
-                   << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << "," << object_view.size() << ","
-                   << object.visibility << "\n";
+          if (outputs.errors.is_open() && r.label != object.label)
+            outputs.errors << view->json_path << "," << object.label << "," << r.label << "," << r.label_confidence
+                           << "," << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << ","
+                           << object_view.size() << "," << object.visibility << "\n";
         }
         catch (const InputError&)
         {
           ++skipped;  // too few points with depth: segmentation would not report it either
         }
       }
-      if (!temporal)
+      if (!outputs.temporal)
         continue;
       const std::vector<Recognition> smoothed = smoother.update(centroids, results, recogniser);
       for (std::size_t i = 0; i < smoothed.size(); ++i)
@@ -165,8 +176,9 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
   std::cout << "time per object: mean " << cv::format("%.2f", timing.mean_ms) << " ms, p95 "
             << cv::format("%.2f", timing.p95_ms) << " ms\n";
   printMatrix("shape stage alone:", shapes);
-  if (temporal)
-    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", smoothing.weight) + "):", smoothed_matrix);
+  if (outputs.temporal)
+    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", outputs.smoothing.weight) + "):",
+                smoothed_matrix);
 
   cv::FileStorage fs = openJson(options.get("json"));
   fs << "models" << options.get("models") << "method" << recogniser.method() << "dataset" << options.get("dataset")
@@ -177,9 +189,9 @@ int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
   fs << "shape_stage" << "{";
   writeMatrix(fs, shapes);
   fs << "}";
-  if (temporal)
+  if (outputs.temporal)
   {
-    fs << "temporal" << "{" << "weight" << smoothing.weight;
+    fs << "temporal" << "{" << "weight" << outputs.smoothing.weight;
     writeMatrix(fs, smoothed_matrix);
     fs << "}";
   }
@@ -272,15 +284,8 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
   NonObjects non_objects, smoothed_non_objects;
   std::map<std::string, int> non_object_overlap;  // falsely named non-objects whose name is the object they touch
   std::vector<Scored> scored;
-  std::ofstream errors;
-  if (options.has("errors"))
-  {
-    errors.open(options.get("errors"));
-    errors << "bag,camera,time,truth,overlap,fraction,points,predicted,label_confidence,p_box,p_cylinder\n";
-  }
-  const bool temporal = options.has("temporal");
-  TemporalSmoothingParams smoothing;
-  smoothing.weight = float(options.number("temporal", 0.5));
+  OptionalOutputs outputs(options,
+                          "bag,camera,time,truth,overlap,fraction,points,predicted,label_confidence,p_box,p_cylinder");
   std::map<std::string, TemporalSmoother> smoothers;  // per camera of the current bag
   std::vector<double> object_ms, recognition_ms, segmentation_ms, frame_ms, steady_frame_ms, decode_ms;
   std::size_t segments = 0, other_labels = 0, frames = 0;
@@ -332,10 +337,11 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
           if (r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
             shapes.add(shapeName(recogniser.shapeOf(truth)), shapeName(likelierShape(r.shape_probabilities)));
         }
-        if (errors.is_open() && r.label != truth)
-          errors << bag << "," << frame.camera << "," << frame.time << "," << truth << "," << segment.truth.overlap
-                 << "," << segment.truth.fraction << "," << segment.truth.points << "," << r.label << ","
-                 << r.label_confidence << "," << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << "\n";
+        if (outputs.errors.is_open() && r.label != truth)
+          outputs.errors << bag << "," << frame.camera << "," << frame.time << "," << truth << ","
+                         << segment.truth.overlap << "," << segment.truth.fraction << "," << segment.truth.points << ","
+                         << r.label << "," << r.label_confidence << "," << r.shape_probabilities[0] << ","
+                         << r.shape_probabilities[1] << "\n";
         if (centroid.allFinite() && !r.probabilities.empty() && r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
         {
           centroids.push_back(centroid);
@@ -350,11 +356,11 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
       frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
       if (!frame.icp_frame)
         steady_frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
-      if (!temporal)
+      if (!outputs.temporal)
         return;
       auto it = smoothers.find(frame.camera);
       if (it == smoothers.end())
-        it = smoothers.emplace(frame.camera, TemporalSmoother(smoothing)).first;
+        it = smoothers.emplace(frame.camera, TemporalSmoother(outputs.smoothing)).first;
       const std::vector<Recognition> smoothed = it->second.update(centroids, results, recogniser);
       for (std::size_t i = 0; i < smoothed.size(); ++i)
       {
@@ -387,9 +393,10 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
   if (other_labels)
     std::cout << other_labels << " segments of objects the model does not know, not counted\n";
   printMatrix("shape stage alone:", shapes);
-  if (temporal)
+  if (outputs.temporal)
   {
-    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", smoothing.weight) + "):", smoothed_matrix);
+    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", outputs.smoothing.weight) + "):",
+                smoothed_matrix);
     smoothed_non_objects.print("non-objects with temporal smoothing: ");
   }
   // What a confidence threshold would trade: object segments kept right
@@ -442,9 +449,9 @@ int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
   fs << "shape_stage" << "{";
   writeMatrix(fs, shapes);
   fs << "}";
-  if (temporal)
+  if (outputs.temporal)
   {
-    fs << "temporal" << "{" << "weight" << smoothing.weight;
+    fs << "temporal" << "{" << "weight" << outputs.smoothing.weight;
     writeMatrix(fs, smoothed_matrix);
     fs << "non_objects" << "{";
     smoothed_non_objects.write(fs);
