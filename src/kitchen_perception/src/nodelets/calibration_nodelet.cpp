@@ -11,18 +11,19 @@
 
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2_eigen/tf2_eigen.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
+#include <optional>
 
 namespace kitchen_perception
 {
 /// In: ~input (organized camera cloud, checked before conversion: a corrupt or
 /// incomplete message is dropped with the reason). Out: ~cut (organized, world frame,
 /// NaN outside the volume of interest, same pixels as the input), ~subsampled
-/// (VoxelGrid of ~cut), and tf world -> ~registered_frame (the refined camera
-/// pose; the nominal pose comes from tf or ~initial_pose).
+/// (VoxelGrid of ~cut), and the static tf world -> ~registered_frame (the refined
+/// camera pose, sent when it changes; the nominal pose comes from tf or ~initial_pose).
 class CalibrationNodelet : public StageNodelet<CalibrationConfig>
 {
   void setup() override
@@ -80,14 +81,18 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
         registrar_.setInitialTransform(nominalPose(msg->header.frame_id));
         camera_frame_ = msg->header.frame_id;
         initialised_ = true;
+        sent_pose_.reset();
       }
       const Eigen::Isometry3f world_from_camera = registrar_.registerCloud(*cloud);
       PreprocessorParams params;
       fromConfig(config, params);
       const PreprocessedClouds clouds = Preprocessor(params).process(cloud, world_from_camera, world_frame_);
 
-      if (publish_tf_)
+      if (publish_tf_ && !(sent_pose_ && sent_pose_->matrix() == world_from_camera.matrix()))
+      {
         sendTransform(msg->header, world_from_camera);
+        sent_pose_ = world_from_camera;
+      }
       cut_pub_.publish(pcl::ros_ptr(clouds.cut));
       subsampled_pub_.publish(pcl::ros_ptr(clouds.subsampled));
     });
@@ -127,13 +132,16 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
   bool publish_tf_ = true;
   std::vector<double> initial_pose_;
   Registrar registrar_;
+  std::optional<Eigen::Isometry3f> sent_pose_;  ///< last pose on tf
   std::atomic<bool> restart_{ true };
   bool initialised_ = false;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  // Sent with every frame's stamp (not latched once): consumers look the pose
-  // up at the cloud's time, and it survives tf buffers cleared by time jumps.
-  tf2_ros::TransformBroadcaster broadcaster_;
+  // Static: the camera does not move (ICP refines its pose on the first frames only). Sent
+  // with each frame's stamp, the last frame's pose of a looping bag reached listeners after
+  // tf2_ros had cleared them for the clock going back, and they refused the new run's as old
+  // (TF_OLD_DATA) for the length of the bag. A static pose holds at any stamp and survives clears.
+  tf2_ros::StaticTransformBroadcaster broadcaster_;
   ros::Publisher cut_pub_, subsampled_pub_;
 };
 

@@ -30,7 +30,6 @@
 
 #include <memory>
 #include <mutex>
-#include <optional>
 
 namespace kitchen_recognition
 {
@@ -193,28 +192,16 @@ private:
     }
     if (header.stamp + ros::Duration(1.0) < last_stamp_)
     {
-      // A looping bag or a restarted simulation: the transforms and tracks kept are of the future.
-      NODELET_WARN("frame stamps went back %.1f s (input restarted?): transforms and object tracks cleared",
+      // A looping bag or a restarted simulation: the tracks kept are of the future. tf2_ros
+      // clears the transforms itself when the clock goes back.
+      NODELET_WARN("frame stamps went back %.1f s (input restarted?): object tracks cleared",
                    (last_stamp_ - header.stamp).toSec());
-      tf_buffer_->clear();
       smoother_.reset();
-      restarted_ = true;
     }
     last_stamp_ = header.stamp;
     Eigen::Vector3f up, viewpoint;
     std::string problems;
-    if (geometry(header, up, viewpoint, problems))
-    {
-      last_geometry_ = Geometry{ header.frame_id, up, viewpoint };
-      restarted_ = false;
-    }
-    else if (restarted_ && last_geometry_ && last_geometry_->frame_id == header.frame_id)
-    {
-      // This frame's transforms arrived before the buffer was cleared; the camera has not moved.
-      up = last_geometry_->up;
-      viewpoint = last_geometry_->viewpoint;
-    }
-    else
+    if (!geometry(header, up, viewpoint, problems))
     {
       health_->rejected(problems);
       return;
@@ -266,13 +253,6 @@ private:
   std::unique_ptr<kitchen_diagnostics::InputHealth> health_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   ros::Time last_stamp_;
-  struct Geometry
-  {
-    std::string frame_id;
-    Eigen::Vector3f up, viewpoint;
-  };
-  std::optional<Geometry> last_geometry_;  ///< of the last frame whose transforms were found
-  bool restarted_ = false;                 ///< stamps went back and no transform was found since
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<Config>> reconfigure_;
