@@ -17,4 +17,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/whole_system_bag.test)
   # The same on the simulator with cam2 silent for 10 s mid-task.
   add_rostest(test/whole_system_dropout.test)
+  # One camera pipeline on a bag that loops: no recognition frame dropped at the loops, the
+  # camera pose found on tf at the new run's stamps.
+  add_rostest(test/camera_bag_loop.test)
 endif()
