@@ -38,10 +38,13 @@ def test_longest_silence_includes_the_ends_of_the_span():
     assert TopicCounter().result(0.0, 4.0)['longest_silence_s'] == pytest.approx(4.0)
 
 
-def test_every_input_frame_is_processed_or_counted_as_dropped():
-    f = frame_accounting(inputs=100, processed=90, dropped_bad=4)
-    assert f['not_taken_in'] == 6
-    assert f['processed'] + f['dropped_bad_input'] + f['not_taken_in'] == f['input_frames']
+def test_every_input_frame_is_processed_or_counted_as_dropped_at_each_stage():
+    f = frame_accounting(inputs=100, stages={'calibration': (96, 1), 'object_recognition': (90, 4)})
+    assert f['input_frames'] == 100
+    assert f['stages']['calibration']['not_taken_in'] == 3
+    assert f['stages']['object_recognition'] == {'processed': 90, 'dropped_bad_input': 4, 'not_taken_in': 6}
+    for stage in f['stages'].values():
+        assert stage['processed'] + stage['dropped_bad_input'] + stage['not_taken_in'] == f['input_frames']
 
 
 def test_rate_and_latency_of_a_topic():

@@ -50,12 +50,16 @@ class TopicCounter:
                 'longest_silence_s': max(b - a for a, b in zip(times, times[1:]))}
 
 
-def frame_accounting(inputs, processed, dropped_bad):
-    """A camera's frames: every input frame is processed, dropped as bad input (counted by the
-    stage), or not taken in: dropped by the queue policy (a stage busy with newer frames keeps
-    queue_size) or cleared with the synchronizer queues when a looping bag starts over."""
-    return {'input_frames': inputs, 'processed': processed, 'dropped_bad_input': dropped_bad,
-            'not_taken_in': max(0, inputs - processed - dropped_bad)}
+def frame_accounting(inputs, stages):
+    """A camera's frames at each of its stages, {stage: (processed, dropped as bad input)} as the
+    stage counted them: every input frame is processed, dropped as bad input (the stage names
+    why in /diagnostics), or not taken in: dropped by the queue policy (a stage busy with newer
+    frames keeps queue_size) or cleared with the synchronizer queues when a looping bag starts
+    over, at that stage or one before it."""
+    return {'input_frames': inputs,
+            'stages': {stage: {'processed': processed, 'dropped_bad_input': dropped,
+                               'not_taken_in': max(0, inputs - processed - dropped)}
+                       for stage, (processed, dropped) in stages.items()}}
 
 
 def rate_and_latency(latencies_s, seconds):
