@@ -63,3 +63,8 @@ def test_one_group_exits_2_with_one_line(tmp_path):
     csv = write_csv(tmp_path / "s.csv", [("a1", "tea", "s0", ["mug"]), ("b1", "latte", "s0", ["milk"])])
     check_error(a2sn("classifiers", "--sequences", csv, "--leave-one-group-out", "subject"), 2,
                 "at least 2 groups")
+
+
+def test_a_rate_of_zero_exits_2_with_one_line():
+    check_error(a2sn("classifiers", "--sequences", KSCGR, "--leave-one-group-out", "subject", "--rate", "0"), 2,
+                "rate must be a number of Hz > 0")

@@ -21,6 +21,7 @@ from collections import Counter
 import numpy as np
 
 from .baseline import NaiveBayes
+from .engine import check_rate
 from .errors import A2SNError
 from .evaluation import DEFAULT_RATE_HZ, group_of
 from .metrics import ACCURACY_FRACTIONS
@@ -153,6 +154,7 @@ def _strictly_right(scores, label):
 
 def classifiers_protocol(csv_path, rule, rate_hz=DEFAULT_RATE_HZ, progress=None):
     """Leave-one-group-out forced-choice accuracies of CLASSIFIERS (a JSON-ready dict)."""
+    dt = 1.0 / check_rate(rate_hz)
     objects, (sequences,) = load_labelled_sequences(csv_path)
     groups = sorted({group_of(s, rule) for s in sequences})
     if len(groups) < 2:
@@ -171,7 +173,7 @@ def classifiers_protocol(csv_path, rule, rate_hz=DEFAULT_RATE_HZ, progress=None)
             classifier = make(train_by_action, n_events)
             for s in held_out:
                 right[name][index[id(s)]] = [_strictly_right(classifier.scores(s, t), actions.index(s.action))
-                                             for t in _cut_times(s, 1.0 / rate_hz)]
+                                             for t in _cut_times(s, dt)]
     rows = [dict({k: float(right[name][:, j].mean()) for j, k in enumerate(keys)}, name=name)
             for name, _ in CLASSIFIERS]
     missed_by_all = [s.name for i, s in enumerate(sequences) if not any(right[n][i, -1] for n, _ in CLASSIFIERS)]

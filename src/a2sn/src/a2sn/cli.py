@@ -360,7 +360,8 @@ def cmd_oracle(args):
 
 def cmd_classifiers(args):
     result = classifiers.classifiers_protocol(args.sequences, args.leave_one_group_out, args.rate, _progress(args))
-    print("%d recordings, leave-one-group-out by %s; forced choice after" % (result["n_tests"], args.leave_one_group_out))
+    print("%d recordings, leave-one-group-out by %s; forced choice after"
+          % (result["n_tests"], args.leave_one_group_out))
     print("%-38s %7s %7s %7s %7s" % ("classifier", "25 %", "50 %", "75 %", "end"))
     for r in result["classifiers"]:
         print("%-38s %5.1f %% %5.1f %% %5.1f %% %5.1f %%" % (r["name"], *(100 * r[k] for k in (

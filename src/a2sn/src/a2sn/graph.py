@@ -4,8 +4,8 @@ Nodes are states (multisets of events), edges are the event (``trigger``) that t
 source state into the destination state. Node attributes: ``state``, ``depth``, ``end``;
 edge attributes: ``trigger``, ``weight``, ``factor``. The networkx graph is a MultiDiGraph
 keyed by trigger (``g.edges[u, v, trigger]``): a node can enter the end node by several
-events (see ``end``). A graph is built (``add_node_by_*``,
-``+=``), then ``end()``-ed, after which it is read-only and can be run by engine.Pool.
+events (see ``end``). A graph is built (``add_node_by_*``, ``+=``), then ``end()``-ed,
+after which it is read-only and can be run by engine.Pool.
 """
 import glob
 import os
@@ -172,9 +172,9 @@ class A2SNGraph:
             doc["objects"] = list(self.objects)
         doc["nodes"] = [dict(id=n, depth=g.nodes[n]["depth"], state=g.nodes[n]["state"].events,
                              **({"end": True} if g.nodes[n]["end"] else {})) for n in sorted(g.nodes)]
+        edges = sorted(g.edges(keys=True, data=True), key=lambda edge: edge[:3])
         doc["edges"] = [dict(source=u, target=v, trigger=d["trigger"], weight=float(d["weight"]),
-                             factor=float(d["factor"])) for u, v, _, d in sorted(g.edges(keys=True, data=True),
-                                                                      key=lambda edge: edge[:3])]
+                             factor=float(d["factor"])) for u, v, _, d in edges]
         return doc
 
     def export(self, path):
