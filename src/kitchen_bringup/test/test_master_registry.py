@@ -5,12 +5,12 @@ import os
 import signal
 import socket
 import subprocess
-import time
 from xmlrpc.client import ServerProxy
 
 import pytest
 
 from kitchen_bringup.master_registry import MasterWatchdog, restore, take_snapshot
+from kitchen_diagnostics.testing import wait_until
 
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "scripts", "master_watchdog")
 
@@ -144,15 +144,6 @@ def free_port():
     with socket.socket() as s:
         s.bind(("", 0))
         return s.getsockname()[1]
-
-
-def wait_until(condition, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if condition():
-            return True
-        time.sleep(0.2)
-    return False
 
 
 @pytest.fixture

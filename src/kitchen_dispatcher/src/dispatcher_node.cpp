@@ -412,8 +412,9 @@ private:
         leftOut(left_out + "their point fields differ from those of " + first_camera);
       else
       {
+        if (clouds.empty())
+          first_camera = cameras_[camera];
         clouds.push_back(cloud.get());
-        first_camera = clouds.size() == 1 ? cameras_[camera] : first_camera;
       }
     }
     if (clouds.empty())

@@ -46,29 +46,31 @@ TEST(InputCheck, UnnormalisedQuaternionIsARotation)
   EXPECT_EQ(observationProblem(object), "");
 }
 
-TEST(InputCheck, NonFinitePositionIsNamed)
+/// The problem named for the mug with `change` applied to it.
+template <class Change>
+std::string problemOfMug(Change change)
 {
   ObjectObservation object = mug();
-  object.centre.y() = kNaN;
-  EXPECT_EQ(observationProblem(object), "its position is not finite");
-  object.centre.y() = kInf;
-  EXPECT_EQ(observationProblem(object), "its position is not finite");
+  change(object);
+  return observationProblem(object);
+}
+
+TEST(InputCheck, NonFinitePositionIsNamed)
+{
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.centre.y() = kNaN; }), "its position is not finite");
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.centre.y() = kInf; }), "its position is not finite");
 }
 
 TEST(InputCheck, NonFiniteOrZeroOrientationIsNamed)
 {
-  ObjectObservation object = mug();
-  object.orientation = Eigen::Quaterniond(kNaN, 0.0, 0.0, 0.0);
-  EXPECT_EQ(observationProblem(object), "its orientation is not finite");
-  object.orientation = Eigen::Quaterniond(0.0, 0.0, 0.0, 0.0);
-  EXPECT_EQ(observationProblem(object), "its orientation quaternion is zero");
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.orientation = Eigen::Quaterniond(kNaN, 0.0, 0.0, 0.0); }),
+            "its orientation is not finite");
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.orientation = Eigen::Quaterniond(0.0, 0.0, 0.0, 0.0); }),
+            "its orientation quaternion is zero");
 }
 
 TEST(InputCheck, NonFiniteOrNegativeDimensionsAreNamed)
 {
-  ObjectObservation object = mug();
-  object.dimensions.z() = kInf;
-  EXPECT_EQ(observationProblem(object), "its dimensions are not finite");
-  object.dimensions.z() = -0.1;
-  EXPECT_EQ(observationProblem(object), "its dimensions are negative");
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.dimensions.z() = kInf; }), "its dimensions are not finite");
+  EXPECT_EQ(problemOfMug([](ObjectObservation& o) { o.dimensions.z() = -0.1; }), "its dimensions are negative");
 }
