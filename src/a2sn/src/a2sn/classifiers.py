@@ -22,8 +22,7 @@ import numpy as np
 
 from .baseline import NaiveBayes
 from .engine import check_rate
-from .errors import A2SNError
-from .evaluation import DEFAULT_RATE_HZ, group_of
+from .evaluation import DEFAULT_RATE_HZ, group_folds
 from .metrics import ACCURACY_FRACTIONS
 from .sequences import group_by_action, load_labelled_sequences
 
@@ -156,19 +155,13 @@ def classifiers_protocol(csv_path, rule, rate_hz=DEFAULT_RATE_HZ, progress=None)
     """Leave-one-group-out forced-choice accuracies of CLASSIFIERS (a JSON-ready dict)."""
     dt = 1.0 / check_rate(rate_hz)
     objects, (sequences,) = load_labelled_sequences(csv_path)
-    groups = sorted({group_of(s, rule) for s in sequences})
-    if len(groups) < 2:
-        raise A2SNError("leave-one-group-out needs at least 2 groups, found %d" % len(groups))
     actions = sorted({s.action for s in sequences})
     n_events = 10 * (len(objects) + 1)
     keys = ["accuracy_at_%d" % round(100 * f) for f in ACCURACY_FRACTIONS] + ["accuracy_at_end"]
     right = {name: np.zeros((len(sequences), len(keys)), dtype=bool) for name, _ in CLASSIFIERS}
     index = {id(s): i for i, s in enumerate(sequences)}
-    for group in progress(groups) if progress else groups:
-        held_out = [s for s in sequences if group_of(s, rule) == group]
-        train_by_action = group_by_action([s for s in sequences if group_of(s, rule) != group])
-        if sorted(train_by_action) != actions:
-            raise A2SNError("without group %s some action has no training sequence" % group)
+    for _, held_out, train_seqs in group_folds(sequences, rule, progress):
+        train_by_action = group_by_action(train_seqs)
         for name, make in CLASSIFIERS:
             classifier = make(train_by_action, n_events)
             for s in held_out:

@@ -255,22 +255,30 @@ def group_of(sequence, rule):
     return sequence.attributes[rule]
 
 
+def group_folds(sequences, rule, progress=None):
+    """Leave-one-group-out folds of ``sequences``: (group, held-out, training sequences) for
+    each group in turn; A2SNError for fewer than 2 groups or a fold missing an action."""
+    groups = sorted({group_of(s, rule) for s in sequences})
+    if len(groups) < 2:
+        raise A2SNError("leave-one-group-out needs at least 2 groups, found %d" % len(groups))
+    all_actions = {s.action for s in sequences}
+    for group in progress(groups) if progress else groups:
+        held_out = [s for s in sequences if group_of(s, rule) == group]
+        train_seqs = [s for s in sequences if group_of(s, rule) != group]
+        missing = sorted(all_actions - {s.action for s in train_seqs})
+        if missing:
+            raise A2SNError("without group %s no sequence of %s is left for training" % (group, ", ".join(missing)))
+        yield group, held_out, train_seqs
+
+
 def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     """Leave-one-group-out over one labelled CSV: each group in turn is the test set."""
     noise = noise or NoiseSettings()
     rng = np.random.default_rng(seed)
     objects, (sequences,) = load_labelled_sequences(csv_path)
-    groups = sorted({group_of(s, rule) for s in sequences})
-    if len(groups) < 2:
-        raise A2SNError("leave-one-group-out needs at least 2 groups, found %d" % len(groups))
     all_actions = sorted({s.action for s in sequences})
     tests, runs, folds = [], [], []
-    for group in progress(groups) if progress else groups:
-        held_out = [s for s in sequences if group_of(s, rule) == group]
-        train_seqs = [s for s in sequences if group_of(s, rule) != group]
-        missing = sorted(set(all_actions) - {s.action for s in train_seqs})
-        if missing:
-            raise A2SNError("without group %s no sequence of %s is left for training" % (group, ", ".join(missing)))
+    for group, held_out, train_seqs in group_folds(sequences, rule, progress):
         fold_runs, actions, params, held_out = _recordings(train_seqs, held_out, objects, settings, noise, rng)
         tests += held_out
         runs.append(fold_runs)
