@@ -12,3 +12,8 @@ catkin_package(
 )
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_statistics test/test_statistics.cpp)
+  target_include_directories(test_statistics PRIVATE include)
+endif()
