@@ -12,7 +12,6 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   kitchen_diagnostics
   kitchen_msgs
-  message_filters
   nodelet
   pcl_conversions
   pcl_ros
@@ -39,8 +38,8 @@ generate_dynamic_reconfigure_options(
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs message_filters nodelet
-                 pcl_conversions pcl_ros roscpp sensor_msgs visualization_msgs
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs nodelet
+                 pcl_conversions pcl_ros roscpp sensor_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV PCL
   CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )

@@ -20,7 +20,6 @@
   <depend>kitchen_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
-  <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pcl_conversions</depend>
   <depend>pcl_ros</depend>

@@ -13,7 +13,6 @@ find_package(catkin REQUIRED COMPONENTS
   kitchen_msgs
   kitchen_perception
   kitchen_rgbd
-  message_filters
   nodelet
   pcl_conversions
   pcl_ros

@@ -23,7 +23,6 @@
   <depend>kitchen_rgbd</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
-  <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pcl_conversions</depend>
   <depend>pcl_ros</depend>

@@ -4,13 +4,15 @@ project(kitchen_rgbd)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS dynamic_reconfigure kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+generate_dynamic_reconfigure_options(cfg/DecodeImage.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs
+  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics nodelet pluginlib roscpp sensor_msgs
   DEPENDS OpenCV
 )
 
@@ -22,6 +24,7 @@ target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBS})
 
 add_library(${PROJECT_NAME}_nodelets src/decode_image_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -7,6 +7,7 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>kitchen_diagnostics</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>

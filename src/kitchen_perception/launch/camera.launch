@@ -29,6 +29,7 @@
 
     <node pkg="nodelet" type="nodelet" name="plane_segmentation" args="load kitchen_perception/PlaneSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/subsampled"/>
+      <param name="camera_frame" value="$(arg camera)_rgb_optical_frame_registered"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="surface_segmentation" args="load kitchen_perception/SurfaceSegmentation /$(arg manager)" respawn="$(arg respawn)">

@@ -47,7 +47,7 @@ class BadInput(BadInputCase):
         rospy.Subscriber('/%s/object_segmentation/objects' % CAMERA, ObjectArray,
                          lambda msg: cls.outputs.append(msg.header.stamp))
         # The calibration stage's status names its last dropped frame.
-        cls.status = InputStatus('calibration: processing')
+        cls.status = InputStatus('calibration: input')
         cls.pub = rospy.Publisher('/%s/sd/points' % CAMERA, PointCloud2, queue_size=5)
         wait_for_subscribers(cls.pub)
         cls.points = scene_points()

@@ -4,9 +4,10 @@
 #include "kitchen_perception/pcd_file.h"
 #include "kitchen_perception/preprocessor.h"
 #include "kitchen_perception/registrar.h"
+#include "kitchen_perception/ros/config_mapping.h"
 #include "kitchen_perception/ros/conversions.h"
-#include "kitchen_perception/ros/stage_nodelet.h"
 
+#include <kitchen_diagnostics/stage_nodelet.h>
 #include <kitchen_perception/CalibrationConfig.h>
 
 #include <pluginlib/class_list_macros.hpp>
@@ -14,7 +15,6 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <atomic>
 #include <optional>
 
 namespace kitchen_perception
@@ -24,7 +24,7 @@ namespace kitchen_perception
 /// NaN outside the volume of interest, same pixels as the input), ~subsampled
 /// (VoxelGrid of ~cut), and the static tf world -> ~registered_frame (the refined
 /// camera pose, sent when it changes; the nominal pose comes from tf or ~initial_pose).
-class CalibrationNodelet : public StageNodelet<CalibrationConfig>
+class CalibrationNodelet : public kitchen_diagnostics::StageNodelet<CalibrationConfig>
 {
   void setup() override
   {
@@ -35,7 +35,7 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
     std::string ground_truth;
     if (pnh_.getParam("ground_truth", ground_truth) && !ground_truth.empty())
     {
-      const Cloud::Ptr cloud = loadPcd(ground_truth);  // a bad file stops the stage (StageNodelet)
+      const Cloud::Ptr cloud = loadPcd(ground_truth);  // a bad file stops the stage
       try
       {
         registrar_.setGroundTruth(*cloud);
@@ -50,9 +50,11 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
       NODELET_WARN("no ~ground_truth cloud: the nominal camera pose is kept");
     }
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
-    cut_pub_ = pnh_.advertise<CloudMsg>("cut", 1);
-    subsampled_pub_ = pnh_.advertise<CloudMsg>("subsampled", 1);
-    subscribe(std::string("input"), &CalibrationNodelet::callback);
+    // Subscribed lazily like every stage: the refined pose on tf serves the consumers of these
+    // clouds (segmentation, recognition), so it is not needed while nobody takes them.
+    cut_pub_ = advertise<CloudMsg>("cut");
+    subsampled_pub_ = advertise<CloudMsg>("subsampled");
+    input(std::string("input"), &CalibrationNodelet::callback);
   }
 
   std::vector<std::string> ownParameters() const override
@@ -60,21 +62,17 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
     return { "world_frame", "registered_frame", "publish_tf", "initial_pose", "ground_truth" };
   }
 
-  void reconfigured(const CalibrationConfig& /*config*/) override { restart_ = true; }
+  void configure(const CalibrationConfig& config) override
+  {
+    registrar_.setParams(paramsFrom<RegistrarParams>(config));
+    preprocessor_.setParams(paramsFrom<PreprocessorParams>(config));
+    initialised_ = false;  // any change restarts the refinement, so new ICP settings take effect
+  }
 
   void callback(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     frame([&] {
       const Cloud::Ptr cloud = std::make_shared<Cloud>(cloudFromMsg(*msg));
-      const CalibrationConfig config = this->config();
-      if (restart_.exchange(false))
-      {
-        // Any change restarts the refinement, so new ICP settings take effect.
-        RegistrarParams registrar_params;
-        fromConfig(config, registrar_params);
-        registrar_.setParams(registrar_params);
-        initialised_ = false;
-      }
       if (!initialised_ || msg->header.frame_id != camera_frame_)
       {
         // A cloud in another frame is never registered with this camera's pose.
@@ -84,9 +82,7 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
         sent_pose_.reset();
       }
       const Eigen::Isometry3f world_from_camera = registrar_.registerCloud(*cloud);
-      PreprocessorParams params;
-      fromConfig(config, params);
-      const PreprocessedClouds clouds = Preprocessor(params).process(cloud, world_from_camera, world_frame_);
+      const PreprocessedClouds clouds = preprocessor_.process(cloud, world_from_camera, world_frame_);
 
       if (publish_tf_ && !(sent_pose_ && sent_pose_->matrix() == world_from_camera.matrix()))
       {
@@ -132,8 +128,8 @@ class CalibrationNodelet : public StageNodelet<CalibrationConfig>
   bool publish_tf_ = true;
   std::vector<double> initial_pose_;
   Registrar registrar_;
+  Preprocessor preprocessor_;
   std::optional<Eigen::Isometry3f> sent_pose_;  ///< last pose on tf
-  std::atomic<bool> restart_{ true };
   bool initialised_ = false;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

@@ -1,7 +1,9 @@
 // ObjectSegmentation nodelet (thesis §10.5, Table 10.7).
+#include "kitchen_perception/ros/camera_position.h"
+#include "kitchen_perception/ros/config_mapping.h"
 #include "kitchen_perception/ros/conversions.h"
-#include "kitchen_perception/ros/stage_nodelet.h"
 
+#include <kitchen_diagnostics/stage_nodelet.h>
 #include <kitchen_msgs/ObjectArray.h>
 #include <kitchen_msgs/SurfaceArray.h>
 #include <kitchen_perception/ObjectSegmentationConfig.h>
@@ -16,35 +18,36 @@ namespace kitchen_perception
 /// into the organized cloud), ~markers (one box per object), ~cloud (object
 /// points, one colour per object; computed only when subscribed). The camera
 /// position (~camera_frame in tf) orients the concavity tests.
-class ObjectSegmentationNodelet : public StageNodelet<ObjectSegmentationConfig>
+class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<ObjectSegmentationConfig>
 {
   void setup() override
   {
     pnh_.param<std::string>("camera", camera_, "");
     if (!pnh_.getParam("camera_frame", camera_frame_))
-      NODELET_ERROR("~camera_frame (the camera's frame in tf, e.g. cam1_rgb_optical_frame_registered) is not set");
+      NODELET_WARN("~camera_frame (the camera's frame in tf, e.g. cam1_rgb_optical_frame_registered) is not set: "
+                   "the clouds are taken to be in the camera's frame");
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
-    objects_pub_ = pnh_.advertise<kitchen_msgs::ObjectArray>("objects", 1);
-    markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
-    cloud_pub_ = pnh_.advertise<CloudMsg>("cloud", 1);
-    subscribeExact(std::string("input"), std::string("surfaces"), &ObjectSegmentationNodelet::callback);
+    objects_pub_ = advertise<kitchen_msgs::ObjectArray>("objects");
+    markers_pub_ = advertise<visualization_msgs::MarkerArray>("markers");
+    cloud_pub_ = advertise<CloudMsg>("cloud");
+    pairedInputs(std::string("input"), std::string("surfaces"), &ObjectSegmentationNodelet::callback);
   }
 
   std::vector<std::string> ownParameters() const override { return { "camera", "camera_frame" }; }
 
+  void configure(const ObjectSegmentationConfig& config) override
+  {
+    segmentation_.setParams(paramsFrom<ObjectSegmentationParams>(config));
+  }
+
   void callback(const boost::shared_ptr<const CloudMsg>& cloud, const kitchen_msgs::SurfaceArray::ConstPtr& surfaces)
   {
     frame([&] {
-      ObjectSegmentationParams params;
-      fromConfig(config(), params);
       std::vector<Surface> supports;
       for (const kitchen_msgs::Surface& s : surfaces->surfaces)
         supports.push_back(fromMsg(s));
-      const geometry_msgs::Vector3 camera =
-          tf_buffer_.lookupTransform(surfaces->header.frame_id, camera_frame_, ros::Time(0), ros::Duration(0.1))
-              .transform.translation;
-      const std::vector<Object> objects = ObjectSegmentation(params).segment(
-          *cloud, supports, Eigen::Vector3f(camera.x, camera.y, camera.z));
+      const Eigen::Vector3f viewpoint = cameraPosition(tf_buffer_, surfaces->header, camera_frame_);
+      const std::vector<Object> objects = segmentation_.segment(*cloud, supports, viewpoint);
 
       kitchen_msgs::ObjectArray::Ptr out(new kitchen_msgs::ObjectArray);
       out->header = surfaces->header;
@@ -65,6 +68,7 @@ class ObjectSegmentationNodelet : public StageNodelet<ObjectSegmentationConfig>
   }
 
   std::string camera_, camera_frame_;
+  ObjectSegmentation segmentation_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher objects_pub_, markers_pub_, cloud_pub_;

@@ -10,6 +10,7 @@
 #include <kitchen_msgs/Object.h>
 #include <kitchen_msgs/Plane.h>
 #include <kitchen_msgs/Surface.h>
+#include <pcl_ros/point_cloud.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -18,6 +19,9 @@
 
 namespace kitchen_perception
 {
+/// Clouds as they travel between the nodelets of one manager (zero-copy).
+using CloudMsg = Cloud;
+
 geometry_msgs::Pose toPose(const OrientedBox& box);
 geometry_msgs::Vector3 toVector(const Eigen::Vector3f& v);
 OrientedBox toBox(const geometry_msgs::Pose& pose, const geometry_msgs::Vector3& dimensions);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace kitchen_perception
+namespace kitchen_diagnostics
 {
 /// The first problem of `params` (the private namespace as one XmlRpc struct, as
 /// ros::param::get returns it), or "" when there is none: a key that is neither a Config
@@ -63,4 +63,4 @@ std::string parameterProblem(XmlRpc::XmlRpcValue& params, const std::vector<std:
   return "";
 }
 
-}  // namespace kitchen_perception
+}  // namespace kitchen_diagnostics
