@@ -122,4 +122,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
   # The manager killed: restarted with its stages, objects again.
   add_rostest(test/manager_respawn.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  # No subscriber of the objects: no stage subscribes its input; one subscriber: all of them do.
+  add_rostest(test/lazy_subscription.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
+  # A plane found without an up axis faces the camera in tf, as in Pipeline.
+  add_rostest(test/plane_viewpoint.test DEPENDENCIES ${PROJECT_NAME}_nodelets)
 endif()
