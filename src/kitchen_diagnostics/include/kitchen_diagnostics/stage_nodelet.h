@@ -33,9 +33,9 @@
 namespace kitchen_diagnostics
 {
 /// Base of the stage nodelets, after image_pipeline's onInit order: node handles, private
-/// parameters (checked against Config first), the reconfigure server, /diagnostics, then the
-/// stage's setup() (advertise(), then input() or pairedInputs()) and its first configure(),
-/// all under the connect lock. The inputs are subscribed when the first subscriber of any
+/// parameters (checked against Config first), the reconfigure server, /diagnostics, the
+/// stage's first configure() (its algorithm object), then its setup() (advertise(), then
+/// input() or pairedInputs()) under the connect lock. The inputs are subscribed when the first subscriber of any
 /// output connects and unsubscribed when the last one leaves.
 ///
 /// Threading: the reconfigure server only stores a new Config; the next frame hands it to
@@ -56,8 +56,8 @@ protected:
   /// pairedInputs(). A file the stage cannot start without throws (std::exception): the stage
   /// then does not run.
   virtual void setup() = 0;
-  /// Build the stage's algorithm object from `config`: once before the first frame (a throw
-  /// there stops the stage), then before the first frame after each reconfigure (a throw
+  /// Build the stage's algorithm object from `config`: once before setup() (a throw there
+  /// stops the stage), then before the first frame after each reconfigure (a throw
   /// there keeps the previous parameters: configure() must then leave the stage unchanged).
   virtual void configure(const Config& config) = 0;
   /// The stage's private parameters that are not in its Config (frames, files...).
@@ -165,11 +165,11 @@ private:
     std::lock_guard<std::mutex> lock(connect_mutex_);
     try
     {
+      if (const std::optional<Config> config = takeNewConfig())
+        configure(*config);
       setup();
       if (!subscribe_)
         throw std::logic_error("setup() named no input");
-      if (const std::optional<Config> config = takeNewConfig())
-        configure(*config);
       started_ = true;
     }
     catch (const std::exception& e)
