@@ -29,7 +29,7 @@
     <param name="max_batch_age_s" value="120.0"/>
     <param name="plot_dir" value="$(arg plot_dir)"/>
     <param name="plot_rate_hz" value="0.2"/>
-    <!-- Input checks (a2sn.input_check): frames in another frame or with more objects are dropped -->
+    <!-- Input checks (a2sn.message_check): frames in another frame or with more objects are dropped -->
     <param name="frame_id" value="world"/>  <!-- empty: any frame -->
     <param name="max_objects" value="300"/>
 

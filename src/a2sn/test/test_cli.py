@@ -205,7 +205,7 @@ def test_bad_noise_and_matching_options_exit_2(argv, text):
 def test_build_records_nearest_matching_for_the_node(tmp_path):
     csv, out = _tiny_csv(tmp_path), tmp_path / "g"
     assert main(["--no-progress", "build", "--sequences", str(csv), "--matching", "nearest", "--out", str(out)]) == 0
-    from a2sn.recogniser import load_graphs
+    from a2sn.action_recogniser import load_graphs
     _, params = load_graphs(graphs_dir=str(out))
     assert params["matching"].missing_penalty == 0.25
 

@@ -1,5 +1,5 @@
 """Every input file kind of the ``a2sn`` tool, broken in the ways files break: the tool must
-exit 2 with one stderr line naming the file and the problem (issue 8).
+exit 2 with one stderr line naming the file and the problem, never a traceback.
 
 Each case starts from a valid file, breaks it, and runs the launcher script on Debian's
 interpreter. ``test_the_valid_files_are_accepted`` proves the starting points load, so

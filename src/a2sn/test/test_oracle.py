@@ -7,7 +7,7 @@ import pytest
 
 from conftest import MASTER_SEQUENCES, PACKAGE, sequence
 from a2sn.cli import main
-from a2sn.noise import EventNoise
+from a2sn.event_noise import EventNoise
 from a2sn.oracle import Oracle, first_activation_order
 from a2sn.sequences import SequenceGenerator
 

@@ -8,11 +8,12 @@ import pytest
 import yaml
 
 from conftest import MASTER_SEQUENCES, PACKAGE, sequence
+from a2sn.action_recogniser import load_graphs
 from a2sn.cli import main
 from a2sn.errors import A2SNError
-from a2sn.evaluation import Settings, fit, perceived_training
+from a2sn.experiments import fit, perceived_training
 from a2sn.objects import KitchenObjects
-from a2sn.recogniser import load_graphs
+from a2sn.settings import Settings
 from a2sn.state import State
 
 OBJECTS = KitchenObjects(["a", "b", "mug"])

@@ -5,7 +5,8 @@ from conftest import sequence
 from a2sn.decision import NONE, decide_trace
 from a2sn.errors import A2SNError
 from a2sn.objects import KitchenObjects
-from a2sn.training import build_graphs, event_specificity, likelihood_bases, search_decision, train
+from a2sn.settings import EVENT_WEIGHT_RULES
+from a2sn.training import EVENT_WEIGHTS, build_graphs, event_specificity, likelihood_bases, search_decision, train
 
 OBJECTS = KitchenObjects(["a", "b", "c", "d", "mug"])
 TRAIN = {"x": [sequence([51, 11, 12], "x", held=True), sequence([11, 51, 12], "x", held=True)],
@@ -81,3 +82,7 @@ def test_false_positive_cost_sets_how_readily_training_decides():
     lenient = search_decision(traces, labels, [1.0] * 8, 1.0, false_positive_cost=0.5)
     assert strict["validation"]["false_positive_rate"] == 0.0 and strict["beta"] > 1.0
     assert lenient["validation"]["true_positive_rate"] == 0.5 and lenient["beta"] <= 1.0
+
+
+def test_every_event_weight_rule_the_settings_accept_is_implemented():
+    assert sorted(EVENT_WEIGHTS) == sorted(EVENT_WEIGHT_RULES)

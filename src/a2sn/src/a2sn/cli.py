@@ -1,4 +1,5 @@
-"""The ``a2sn`` command-line tool: build, evaluate, evaluate-streams, plot, bench, convert-kscgr.
+"""The ``a2sn`` command-line tool: build, evaluate, evaluate-streams, plot, oracle, classifiers, bench,
+convert-kscgr.
 
 Bad input ends with one line on stderr and exit status 2; an output that cannot be written
 with one line and status 1.
@@ -10,18 +11,20 @@ import sys
 
 import numpy as np
 
-from . import benchmark, classifiers, evaluation, oracle, plotting
+from . import benchmark, experiments, oracle, plotting, standard_classifiers
+from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
 from .errors import A2SNError
-from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, THESIS_TABLE_15_1, Settings
+from .event_noise import NoiseSettings
+from .experiments import THESIS_TABLE_15_1
 from .graph import load_graph_dir
 from .kscgr import convert_to_csv
-from .noise import NoiseSettings
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
-from .simulation import BatchRunner, evaluate_streams, generate_stream, run_sequence
-from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST
+from .settings import (DEFAULT_DECAY, DEFAULT_RATE_HZ, EVENT_WEIGHT_RULES, FALSE_POSITIVE_COST, THESIS_ALPHA,
+                       THESIS_BETA, Settings)
+from .simulation import evaluate_streams, generate_stream, run_sequence
 
 
 class _Parser(argparse.ArgumentParser):
@@ -57,7 +60,7 @@ def _add_run_options(p):
                         "sequences with this confusion matrix applied (the tests stay as they are)")
     g.add_argument("--train-copies", type=int, default=20,
                    help="perceived copies per training sequence for --train-confusion (default 20)")
-    g.add_argument("--event-weights", choices=sorted(EVENT_WEIGHTS), default="specificity",
+    g.add_argument("--event-weights", choices=sorted(EVENT_WEIGHT_RULES), default="specificity",
                    help="base of the learned edge weights: specificity, K P(action|event) (default); likelihood, "
                         "1 + the naive Bayes log-likelihood ratio of the event (counts)")
     g.add_argument("--gamma", type=float, default=None,
@@ -71,7 +74,7 @@ def _add_run_options(p):
 
 
 def _add_matching_options(p):
-    g = p.add_argument_group("state matching (issue 9)")
+    g = p.add_argument_group("state matching")
     g.add_argument("--matching", choices=("exact", "nearest"), default=None,
                    help="exact: a node is the identical state, the thesis (default); nearest: the observed "
                         "state activates the nearest known state(s) of each graph")
@@ -97,7 +100,7 @@ def _matching(args, defaults):
 
 
 def _add_noise_options(p):
-    g = p.add_argument_group("perception noise on the test sequences only (issue 9)")
+    g = p.add_argument_group("perception noise on the test sequences only")
     g.add_argument("--drop-events", type=float, default=0.0, metavar="P", help="each event missed with probability P")
     g.add_argument("--spurious-events", type=float, default=0.0, metavar="P",
                    help="per event, an event of another object inserted with probability P")
@@ -157,18 +160,18 @@ def _makedirs(path):
 def cmd_build(args):
     settings = _settings(args)
     if args.master_sequences:
-        run = evaluation.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
-                                       args.hold_present, _progress(args))
+        run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
+                                        args.hold_present, _progress(args))
         graphs, params = run.graphs, run.params
     else:
         objects, (sequences,) = load_labelled_sequences(args.sequences)
-        graphs, params = evaluation.fit(group_by_action(sequences), objects, settings, None, _progress(args))
+        graphs, params = experiments.fit(group_by_action(sequences), objects, settings, None, _progress(args))
     out = _makedirs(args.out)
     for g in graphs:
         g.export(os.path.join(out, "%s.yaml" % g.action))
     save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
                     settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
-                    matching=matching_to_dict(settings.matching), **evaluation.training_perception(settings))
+                    matching=matching_to_dict(settings.matching), **experiments.training_perception(settings))
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -214,9 +217,9 @@ def cmd_evaluate(args):
     progress = _progress(args)
     noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
     if args.master_sequences:
-        result = evaluation.master_protocol(args.master_sequences, args.train, args.tests, args.seed, settings,
-                                            args.validation, args.hold_present, progress, noise,
-                                            args.noisy_validation)
+        result = experiments.master_protocol(args.master_sequences, args.train, args.tests, args.seed, settings,
+                                             args.validation, args.hold_present, progress, noise,
+                                             args.noisy_validation)
         columns = [("this run" + (" (trained)" if settings.train_params else ""), result)]
         if "thesis_parameters" in result:
             columns.append(("thesis: exact, a5 b10", result["thesis_parameters"]))
@@ -228,13 +231,13 @@ def cmd_evaluate(args):
         if args.train_sequences:
             if not args.test_sequences:
                 raise A2SNError("--train-sequences needs --test-sequences")
-            result = evaluation.csv_protocol(args.train_sequences, args.test_sequences, settings, progress, noise,
-                                             args.seed)
+            result = experiments.csv_protocol(args.train_sequences, args.test_sequences, settings, progress, noise,
+                                              args.seed)
         else:
             if not args.leave_one_group_out:
                 raise A2SNError("--sequences needs --leave-one-group-out COLUMN or regex:PATTERN")
-            result = evaluation.logo_protocol(args.sequences, args.leave_one_group_out, settings, progress, noise,
-                                              args.seed)
+            result = experiments.logo_protocol(args.sequences, args.leave_one_group_out, settings, progress, noise,
+                                               args.seed)
         columns = [("A2SN" + (" (trained)" if settings.train_params else ""), result),
                    ("naive Bayes", result["baseline"])]
         print("%d test sequences (%s)" % (result["n_tests"], result["protocol"]))
@@ -247,8 +250,8 @@ def cmd_evaluate_streams(args):
     settings = _settings(args)
     if args.streams < 1 or not args.period > 0:
         raise A2SNError("--streams must be >= 1 and --period > 0")
-    run = evaluation.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
-                                   args.hold_present, _progress(args))
+    run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
+                                    args.hold_present, _progress(args))
     actions = [g.action for g in run.graphs]
     # A batch lives at most twice the longest training action: its wave has passed by then.
     max_age = 2 * max(s.duration for seqs in run.train_by_action.values() for s in seqs)
@@ -288,7 +291,7 @@ def cmd_plot(args):
             defaults = load_parameters(os.path.join(args.graphs, PARAMETERS_FILE))
     settings = _settings(args, defaults)
     if not args.graphs:
-        run = evaluation.master_graphs(args.master_sequences, args.train, args.seed, settings)
+        run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings)
         graphs, objects, generators = run.graphs, run.objects, run.generators
     actions = [g.action for g in graphs]
     if args.events:
@@ -359,7 +362,8 @@ def cmd_oracle(args):
 
 
 def cmd_classifiers(args):
-    result = classifiers.classifiers_protocol(args.sequences, args.leave_one_group_out, args.rate, _progress(args))
+    result = standard_classifiers.classifiers_protocol(args.sequences, args.leave_one_group_out, args.rate,
+                                                       _progress(args))
     print("%d recordings, leave-one-group-out by %s; forced choice after"
           % (result["n_tests"], args.leave_one_group_out))
     print("%-38s %7s %7s %7s %7s" % ("classifier", "25 %", "50 %", "75 %", "end"))
@@ -396,12 +400,7 @@ def cmd_convert_kscgr(args):
 
 
 # ---------------------------------------------------------------- parser
-def build_parser():
-    parser = _Parser(prog="a2sn", description="A2SN action intention recognition (ROS-free tool).")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bars on stderr")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    sub.required = True
-
+def _add_build_command(sub):
     p = sub.add_parser("build", help="build one graph YAML per action (+ decision.yaml)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--master-sequences", metavar="FILE")
@@ -411,6 +410,8 @@ def build_parser():
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_build)
 
+
+def _add_evaluate_command(sub):
     p = sub.add_parser("evaluate", help="recognition figures (thesis protocol or recordings)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--master-sequences", metavar="FILE", help="thesis protocol §15.2")
@@ -426,6 +427,8 @@ def build_parser():
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_evaluate)
 
+
+def _add_evaluate_streams_command(sub):
     p = sub.add_parser("evaluate-streams", help="consecutive actions and changes mid-action (graph batches)")
     p.add_argument("--master-sequences", metavar="FILE", required=True)
     p.add_argument("--streams", type=int, default=200, help="streams per mode (default 200)")
@@ -437,6 +440,8 @@ def build_parser():
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_evaluate_streams)
 
+
+def _add_plot_command(sub):
     p = sub.add_parser("plot", help="PNG: max node values over one sequence, graph activation")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--graphs", metavar="DIR", help="graph YAMLs (and decision.yaml) from build")
@@ -458,6 +463,8 @@ def build_parser():
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_plot)
 
+
+def _add_oracle_command(sub):
     p = sub.add_parser("oracle", help="upper bound under noise: a Bayes oracle knowing the master sequences")
     p.add_argument("--master-sequences", metavar="FILE", required=True)
     p.add_argument("--samples", type=int, default=100000, help="generated sequences per action (default 100000)")
@@ -471,15 +478,19 @@ def build_parser():
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_oracle)
 
+
+def _add_classifiers_command(sub):
     p = sub.add_parser("classifiers", help="how far recordings' events separate the actions: standard "
                                           "classifiers, leave-one-group-out")
     p.add_argument("--sequences", metavar="CSV", required=True, help="labelled sequences")
     p.add_argument("--leave-one-group-out", metavar="COLUMN_OR_RULE", required=True,
                    help="a CSV column (subject) or regex:PATTERN on the sequence name")
-    p.add_argument("--rate", type=float, default=evaluation.DEFAULT_RATE_HZ, help="ticks per second (default 1)")
+    p.add_argument("--rate", type=float, default=DEFAULT_RATE_HZ, help="ticks per second (default 1)")
     p.add_argument("--json", metavar="OUT")
     p.set_defaults(func=cmd_classifiers)
 
+
+def _add_bench_command(sub):
     p = sub.add_parser("bench", help="update time against graphs and nodes (thesis Fig 15.3)")
     p.add_argument("--json", metavar="OUT")
     p.add_argument("--png", metavar="OUT.png")
@@ -490,10 +501,26 @@ def build_parser():
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_bench)
 
+
+def _add_convert_kscgr_command(sub):
     p = sub.add_parser("convert-kscgr", help="KSCGR relation intervals -> labelled-sequences CSV")
     p.add_argument("--in", dest="input", required=True, metavar="DIR")
     p.add_argument("--out", required=True, metavar="CSV")
     p.set_defaults(func=cmd_convert_kscgr)
+
+
+#: One function per subcommand, adding its parser; in the order ``a2sn --help`` lists them.
+COMMANDS = (_add_build_command, _add_evaluate_command, _add_evaluate_streams_command, _add_plot_command,
+            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command)
+
+
+def build_parser():
+    parser = _Parser(prog="a2sn", description="A2SN action intention recognition (ROS-free tool).")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars on stderr")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for add_command in COMMANDS:
+        add_command(sub)
     return parser
 
 

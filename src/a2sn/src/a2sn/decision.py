@@ -18,7 +18,7 @@ import yaml
 
 from .engine import check_decay, check_rate, matching_from_dict
 from .errors import A2SNError
-from .sequences import load_yaml, reject_unknown_keys
+from .yaml_files import load_yaml, reject_unknown_keys
 
 NONE = -1  # "no action recognised" in decision arrays
 
@@ -79,7 +79,7 @@ def decide_trace(trace, alpha, beta):
 
 PARAMETERS_FILE = "decision.yaml"
 #: Keys of decision.yaml; gamma, trained and how the graphs were weighted and saw the
-#: perception (evaluation.training_perception) are for information only.
+#: perception (experiments.training_perception) are for information only.
 PARAMETER_KEYS = ("alpha", "beta", "decay", "rate_hz", "matching", "gamma", "trained", "event_weights",
                   "train_confusion", "train_copies")
 MATCHING_KEYS = ("mode", "missing_penalty", "count_repeats", "confusion")

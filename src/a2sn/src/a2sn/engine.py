@@ -12,10 +12,10 @@ a node keeps its value while it sends (the start node only decays, §13.2.3 "Inp
 Nothing loops over nodes in Python; a tick costs one sparse product per active event.
 
 Several *batches* (columns of the value matrix) can run side by side over the same graphs,
-each started at its own time (§13.2.3 "Consecutive Action Recognition", see simulation.py).
+each started at its own time (§13.2.3 "Consecutive Action Recognition", see batches.py).
 
-``matching=NearestMatching(...)`` replaces the exact rule for recordings (issue 9): activation
-no longer has to follow an edge out of the exact observed state, see NearestMatching.
+``matching=NearestMatching(...)`` replaces the exact rule for recordings: activation no
+longer has to follow an edge out of the exact observed state, see NearestMatching.
 """
 import threading
 from dataclasses import dataclass
@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from .confusion_matrix import load_confusion
 from .errors import A2SNError
 from .graph import check_pool_graphs
-from .noise import load_confusion
 from .objects import KitchenObjects
 
 
@@ -58,7 +58,7 @@ class NearestMatching:
     counts are capped at 1, so repeated events are tolerated. maxNodeVal is the highest value
     without the depth correction: q already grows with the events matched.
 
-    ``confusion`` (a confusion-matrix YAML, noise.load_confusion) makes the match aware of the
+    ``confusion`` (a confusion-matrix YAML, confusion_matrix.load_confusion) makes the match aware of the
     perception's mistakes: an observed event of object o' counts for a node's event of object o
     (same kind) by the likelihood ratio P(o' | o) / max_f P(o' | f), 1 for o' = o without
     confusion; s_e above is then the best such count over the observed events.

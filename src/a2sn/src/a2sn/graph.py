@@ -14,8 +14,8 @@ import networkx as nx
 import yaml
 
 from .errors import A2SNError
-from .sequences import is_number, load_yaml, reject_unknown_keys
 from .state import MORE_THAN_ONE, State
+from .yaml_files import is_number, load_yaml, reject_unknown_keys
 
 FORMAT = "a2sn-graph/1"
 GRAPH_KEYS = ("format", "action", "objects", "nodes", "edges")

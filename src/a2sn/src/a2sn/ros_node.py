@@ -1,4 +1,4 @@
-"""The action_recognition node: a thin ROS wrapper of a2sn.recogniser.Recogniser.
+"""The action_recognition node: a thin ROS wrapper of a2sn.action_recogniser.ActionRecogniser.
 
 The only module of the package that imports rospy and kitchen_msgs. Three threads
 (thesis §13.2.4): the rospy subscriber thread turns each ``objects`` frame into events;
@@ -9,7 +9,7 @@ Topics (relative, remapped in launch/action_recognition.launch):
   objects  kitchen_msgs/ObjectArray  in   objects on the table, z axis up
   events   kitchen_msgs/EventArray   out  active events, at ~rate
   action   kitchen_msgs/ActionState  out  scores and the recognised action, at ~rate
-  /diagnostics  "action_recognition: input": frames taken and dropped (a2sn.input_check
+  /diagnostics  "action_recognition: input": frames taken and dropped (a2sn.message_check
                 decides), the last problem, the age of the last objects
 Parameters: see launch/action_recognition.launch.
 """
@@ -22,11 +22,11 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from kitchen_diagnostics.input_health import InputHealth
 from kitchen_msgs.msg import ActionState, EventArray, ObjectArray
 
+from .action_recogniser import ActionRecogniser, load_graphs
 from .errors import A2SNError
 from .events import EventExtractor, Observation
-from .input_check import InputCheck
-from .recogniser import Recogniser, load_graphs
-from .simulation import PeriodicWorker
+from .message_check import InputCheck
+from .worker import PeriodicWorker
 
 SIM_CLOCK_POLL_S = 0.01  # real seconds between looks at a simulated clock, which may run fast (rosbag play -r 4)
 EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region",
@@ -73,8 +73,9 @@ class ActionRecognitionNode:
             raise A2SNError("~labels must be a mapping from perception label to object name")
         thresholds = {k: _param(k) for k in EVENT_PARAMS}
         extractor = EventExtractor(graphs[0].objects, labels, **{k: v for k, v in thresholds.items() if v is not None})
-        self.recogniser = Recogniser(graphs, extractor, batch_period_s=_typed_param("batch_period_s", 10.0, float),
-                                     max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
+        self.recogniser = ActionRecogniser(graphs, extractor,
+                                           batch_period_s=_typed_param("batch_period_s", 10.0, float),
+                                           max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
         self.rate_hz = params["rate_hz"]
         self.frame_id = ""
         self.input_check = InputCheck(frame_id=_param("frame_id", "world") or "",

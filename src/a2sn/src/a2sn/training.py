@@ -39,13 +39,13 @@ from .engine import Pool
 from .errors import A2SNError
 from .graph import A2SNGraph
 from .metrics import evaluate, pad_traces
+from .settings import FALSE_POSITIVE_COST
 from .simulation import run_sequences
 
 GAMMAS = (0.0, 1.0, 2.0, 3.0, 4.0, 6.0)
 ALPHAS = (0.0, 0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0, 35.0, 60.0, 100.0)
 N_BETAS = 40
 EDT_WEIGHT = 0.25
-FALSE_POSITIVE_COST = 1.0
 COD_WEIGHT = 0.01
 
 

@@ -22,9 +22,10 @@ import numpy as np
 
 from .baseline import NaiveBayes
 from .engine import check_rate
-from .evaluation import DEFAULT_RATE_HZ, group_folds
+from .experiments import group_folds
 from .metrics import ACCURACY_FRACTIONS
 from .sequences import group_by_action, load_labelled_sequences
+from .settings import DEFAULT_RATE_HZ
 
 
 def _cut_times(sequence, dt):

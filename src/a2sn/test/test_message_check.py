@@ -1,7 +1,7 @@
 import math
 
 from a2sn.events import Observation
-from a2sn.input_check import InputCheck
+from a2sn.message_check import InputCheck
 
 MUG = Observation("mug", (0.1, 0.0, 0.95), 0.9, 0.9)
 

@@ -3,8 +3,9 @@ import os
 
 from conftest import PACKAGE
 from test_cli import a2sn, check_error
-from a2sn.classifiers import CLASSIFIERS, classifiers_protocol
-from a2sn.evaluation import Settings, logo_protocol
+from a2sn.experiments import logo_protocol
+from a2sn.settings import Settings
+from a2sn.standard_classifiers import CLASSIFIERS, classifiers_protocol
 
 KSCGR = os.path.join(PACKAGE, "data", "kscgr_sequences.csv")
 KEYS = ("accuracy_at_25", "accuracy_at_50", "accuracy_at_75", "accuracy_at_end")

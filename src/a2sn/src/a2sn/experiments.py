@@ -10,57 +10,20 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .baseline import NaiveBayes
-from .decision import check_parameters, decide_trace
-from .engine import Pool, check_decay, check_rate, matching_to_dict
+from .decision import decide_trace
+from .engine import Pool, matching_to_dict
 from .errors import A2SNError
+from .event_noise import NoiseSettings
 from .metrics import evaluate_runs
-from .noise import NoiseSettings
 from .sequences import (generate_sequences, generate_tests, group_by_action, load_labelled_sequences,
                         load_master_sequences)
+from .settings import THESIS_ALPHA, THESIS_BETA
 from .simulation import run_sequences
-from .training import EVENT_WEIGHTS, FALSE_POSITIVE_COST, build_graphs, train
+from .training import build_graphs, train
 
-THESIS_ALPHA, THESIS_BETA = 5.0, 10.0
-DEFAULT_DECAY, DEFAULT_RATE_HZ = 0.9, 1.0
 #: Thesis Table 15.1 (alpha = 5, beta = 10, 5 training sequences per action, 1,000 tests).
 THESIS_TABLE_15_1 = {"undetected_rate": 0.002, "true_positive_rate": 0.836, "false_positive_rate": 0.162,
                      "mean_edt": 0.188, "mean_cod": 6.85}
-
-
-@dataclass
-class Settings:
-    """How graphs run and decide. ``train_params`` learns alpha, beta and the edge weights."""
-    alpha: float = THESIS_ALPHA
-    beta: float = THESIS_BETA
-    decay: float = DEFAULT_DECAY
-    rate_hz: float = DEFAULT_RATE_HZ
-    train_params: bool = False
-    matching: object = None  # None: the thesis's exact states; engine.NearestMatching: nearest states
-    # Perception model known at training time: graphs are built from the training sequences
-    # plus ``train_copies`` copies of each with this confusion matrix applied (never the tests).
-    train_confusion: str = None
-    train_copies: int = 20
-    event_weights: str = "specificity"  # the base of the edge weights, a key of training.EVENT_WEIGHTS
-    gamma: float = 0.0  # edge weight exponent when not trained (0: the thesis's uniform weights)
-    false_positive_cost: float = FALSE_POSITIVE_COST  # c of the training objective (training.py)
-
-    def __post_init__(self):
-        if self.train_copies < 1:
-            raise A2SNError("--train-copies must be >= 1")
-        if self.event_weights not in EVENT_WEIGHTS:
-            raise A2SNError("event weights must be one of %s" % ", ".join(EVENT_WEIGHTS))
-        if isinstance(self.gamma, bool) or not isinstance(self.gamma, (int, float)) \
-                or not 0.0 <= self.gamma < float("inf"):
-            raise A2SNError("gamma must be a number >= 0, got %r" % (self.gamma,))
-        if not 0.0 <= self.false_positive_cost < float("inf"):
-            raise A2SNError("--false-positive-cost must be >= 0, got %r" % (self.false_positive_cost,))
-        check_parameters(self.alpha, self.beta)
-        check_decay(self.decay)
-        check_rate(self.rate_hz)
-
-    @property
-    def dt(self):
-        return 1.0 / self.rate_hz
 
 
 def perceived_training(train_by_action, objects, settings, rng):

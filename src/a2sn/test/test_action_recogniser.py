@@ -5,7 +5,7 @@ from coffee_task import coffee_frames
 from conftest import MASTER_SEQUENCES
 from a2sn.errors import A2SNError
 from a2sn.events import EventExtractor, Observation
-from a2sn.recogniser import Recogniser, load_graphs
+from a2sn.action_recogniser import ActionRecogniser, load_graphs
 
 
 @pytest.fixture(scope="module")
@@ -15,7 +15,7 @@ def built():
 
 def test_recogniser_recognises_a_coffee_task_before_it_ends(built):
     graphs, params = built
-    rec = Recogniser(graphs, EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}), **params)
+    rec = ActionRecogniser(graphs, EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}), **params)
     frames = coffee_frames()
     states = []
     for i, frame in enumerate(frames):
@@ -56,7 +56,7 @@ def test_load_graphs_needs_exactly_one_source():
 
 def test_reset_forgets_events_and_activation(built):
     graphs, params = built
-    rec = Recogniser(graphs, EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}), **params)
+    rec = ActionRecogniser(graphs, EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}), **params)
     for i, frame in enumerate(coffee_frames()):
         rec.observe(i * 0.5, [Observation(l, p) for l, p in frame.items()])
         if i % 2 == 1:
@@ -77,7 +77,7 @@ def test_recogniser_runs_nearest_matching_from_a_graph_directory(tmp_path, built
         g.export(str(tmp_path / ("%s.yaml" % g.action)))
     save_parameters(str(tmp_path / "decision.yaml"), 0.5, 1.0, 0.9, 1.0, matching=NearestMatching().to_dict())
     loaded, params = load_graphs(graphs_dir=str(tmp_path))
-    rec = Recogniser(loaded, EventExtractor(loaded[0].objects, labels={"nescafe": "coffee"}), **params)
+    rec = ActionRecogniser(loaded, EventExtractor(loaded[0].objects, labels={"nescafe": "coffee"}), **params)
     assert rec.runner.pool.matching == NearestMatching()
     states = []
     for i, frame in enumerate(coffee_frames()):
@@ -101,7 +101,7 @@ def run_coffee(rec, start_s):
 def test_input_lost_for_30_s_expires_events_withholds_recognition_and_recovers(built):
     graphs, params = built
     extractor = EventExtractor(graphs[0].objects, labels={"nescafe": "coffee"}, lost_s=2.0)
-    rec = Recogniser(graphs, extractor, **params)
+    rec = ActionRecogniser(graphs, extractor, **params)
     before = run_coffee(rec, 0.0)
     assert before[-1].recognised == "coffee" and not before[-1].stale
     last_frame = (len(coffee_frames()) - 1) * 0.5

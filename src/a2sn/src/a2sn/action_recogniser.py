@@ -1,6 +1,6 @@
 """The recogniser behind the action_recognition node, without ROS (thesis §13.2.4).
 
-The node's three threads share one Recogniser: the ROS input thread calls ``observe`` with
+The node's three threads share one ActionRecogniser: the ROS input thread calls ``observe`` with
 each frame of objects, the pool thread calls ``tick`` at the fixed rate, and the optional
 plotter thread reads ``history``. They meet only under ``_lock`` (held briefly: the event
 extractor, the latest events, the history) and in the pool's own lock, so a slow plot
@@ -18,13 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .batches import BatchRunner
 from .decision import NONE, PARAMETERS_FILE, load_parameters, relative_values
 from .engine import Pool, check_rate
 from .errors import A2SNError
-from .evaluation import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, Settings, master_graphs
 from .graph import load_graph_dir
 from .objects import KitchenObjects
-from .simulation import BatchRunner
+from .settings import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, Settings
 
 
 @dataclass
@@ -57,6 +57,8 @@ def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_p
             params.update(load_parameters(decision_file))
         params.update(overrides)
     else:
+        # Training is loaded only when asked for: a node given a graph directory runs without it.
+        from .experiments import master_graphs
         params.update(overrides)
         run = master_graphs(master_sequences, train, seed, Settings(train_params=train_params, **params))
         graphs = run.graphs
@@ -67,7 +69,7 @@ def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_p
     return graphs, params
 
 
-class Recogniser:
+class ActionRecogniser:
     """Event extraction + a batch pool + the decision, with a short history for plotting."""
 
     def __init__(self, graphs, extractor, alpha, beta, decay, rate_hz, batch_period_s=10.0,

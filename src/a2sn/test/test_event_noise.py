@@ -3,7 +3,8 @@ import pytest
 
 from conftest import MASTER_SEQUENCES, PACKAGE, sequence
 from a2sn.errors import A2SNError
-from a2sn.noise import LOST, EventNoise, load_confusion
+from a2sn.confusion_matrix import LOST, load_confusion
+from a2sn.event_noise import EventNoise
 from a2sn.objects import KitchenObjects
 from a2sn.sequences import load_master_sequences
 
