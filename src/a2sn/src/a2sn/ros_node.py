@@ -155,7 +155,7 @@ class ActionRecognitionNode:
 
     def on_plot(self):
         """Plotter thread: the recent max node values to <plot_dir>/max_values.png."""
-        from .plotting import plot_max_values
+        from .plotting import plot_max_values  # matplotlib only in a node asked to plot (~plot_dir)
         times, values = self.recogniser.history()
         if len(times):
             path = os.path.join(self.plot_dir, "max_values.png")
