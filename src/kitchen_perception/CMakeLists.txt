@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.13)
 project(kitchen_perception)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -29,7 +29,6 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 find_package(PCL REQUIRED COMPONENTS common io)
 
-catkin_python_setup()
 generate_dynamic_reconfigure_options(cfg/ObjectRecognition.cfg)
 
 catkin_package(
@@ -57,11 +56,11 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} ${kitchen_perception_LIBRARY} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
 # Command-line tools (no ROS master needed). The bag reader runs
-# kitchen_perception's segmentation on kitchen_sim bags (rosbag API, no roscore).
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp src/tools/bag_segments.cpp)
+# kitchen_perception's segmentation on simulator bags (rosbag API, no roscore).
+add_library(${PROJECT_NAME}_tools STATIC src/tools/bag_segments.cpp src/tools/tool_common.cpp)
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
-foreach(tool train_recogniser evaluate_recognition bench_recognition)
+foreach(tool bench_recognition evaluate_recognition train_recogniser)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
 endforeach()
@@ -71,8 +70,6 @@ add_library(${PROJECT_NAME}_nodelet src/nodelet/object_recognition_nodelet.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
-catkin_install_python(PROGRAMS scripts/make_recognition_dataset DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS scripts/record_recognition_bags DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS bench_recognition evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -6,14 +6,14 @@
     Two-stage recognition of the kitchen objects (thesis §10.6 and §14): shape from a
     normal-angle histogram (SVM: box or cylinder), then the instance from colour within
     that shape group, with a confidence per result. A ROS-free C++ library, the
-    ObjectRecognition nodelet, a simulated dataset writer, training, evaluation
-    (confusion matrix) and benchmark tools, and trained models that work out of the box.
+    ObjectRecognition nodelet, training, evaluation (confusion matrix) and benchmark
+    tools, and trained models that work out of the box. The simulated datasets and bags
+    the tools read are made by kitchen_sim.
   </description>
   <maintainer email="kitchen@example.org">Kitchen assistance team</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <buildtool_depend>python3-setuptools</buildtool_depend>
 
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
@@ -35,13 +35,11 @@
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
 
-  <exec_depend>kitchen_bringup</exec_depend>
-  <exec_depend>kitchen_sim</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
-
   <test_depend>diagnostic_msgs</test_depend>
+  <!-- test_malformed_clouds writes its views with the simulator's dataset writer -->
+  <test_depend>kitchen_sim</test_depend>
   <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -5,7 +5,8 @@
   <description>
     Simulated kitchen: Kinect v2 depth cameras (kinect2_bridge topics, ToF noise,
     slightly wrong extrinsics) watching a table where a simulated arm performs the
-    kitchen tasks of the A2SN master sequences, with ground truth; bag recorder.
+    kitchen tasks of the A2SN master sequences, with ground truth; bag recorder; the
+    labelled views and bags kitchen_recognition's tools train and evaluate on.
   </description>
   <maintainer email="kitchen@example.org">Kitchen assistance team</maintainer>
   <license>BSD</license>
@@ -14,9 +15,12 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
 
   <exec_depend>kitchen_msgs</exec_depend>
+  <!-- the master-sequences format only (a2sn.sequences) -->
   <exec_depend>a2sn</exec_depend>
+  <exec_depend>genpy</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosbash</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

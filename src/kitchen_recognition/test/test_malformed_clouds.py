@@ -12,19 +12,17 @@ import json
 import os
 import random
 import subprocess
-import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
+from kitchen_sim.recognition_dataset import write_pcd  # the writer of the real datasets
 
 PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORKSPACE = os.path.dirname(os.path.dirname(PACKAGE))
 TOOLS = os.path.join(WORKSPACE, "devel", "lib", "kitchen_recognition")
 MODEL = os.path.join(PACKAGE, "models", "thesis")
 BAG = os.path.join(WORKSPACE, "test_bags", "static_3cam.bag")
-sys.path.insert(0, os.path.join(PACKAGE, "src"))
-from kitchen_recognition.dataset import write_pcd  # noqa: E402
 
 VIEWS = 6
 MOSD_SCENES = 45  # evaluate_recognition --mosd reads learn0 ... learn44

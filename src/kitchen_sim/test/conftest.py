@@ -1,9 +1,8 @@
-"""Make kitchen_sim (and the a2sn package it shares the master sequences with) importable from the
-source tree too, so the tests run with or without a built workspace."""
+"""Make kitchen_sim importable from the source tree too; the a2sn package (the master-sequences
+format) comes from the sourced workspace, as kitchen_sim's package.xml says."""
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-for path in (os.path.join(HERE, '..', 'src'), os.path.join(HERE, '..', '..', 'a2sn', 'src')):
-    if os.path.isdir(path) and path not in sys.path:
-        sys.path.insert(0, path)
+SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src')
+if SOURCE not in sys.path:
+    sys.path.insert(0, SOURCE)

@@ -1,8 +1,9 @@
 """Scripted kitchen tasks: the hand brings objects from the shelves, pours and stirs, puts them back.
 
-A task is one instance of an A2SN master sequence, drawn with the a2sn
-package's own generator (``a2sn.sequences.load_master_sequences``), so the
-simulated scene and the recogniser's graphs share one definition. The
+A task is one instance of an A2SN master sequence, drawn with the generator of
+A2SN's master-sequences format module (``a2sn.sequences``, which imports nothing
+of the recogniser), so the simulated scene and the recogniser's graphs share one
+definition. The
 generated event intervals are turned into hand motions; the ground-truth
 events are what the scene then really shows:
 
@@ -19,6 +20,8 @@ is free, so events may run a little later than generated, never earlier.
 import collections
 
 import numpy as np
+from a2sn.errors import A2SNError
+from a2sn.sequences import load_master_sequences as read_master_sequences
 from scipy.spatial.transform import Rotation, Slerp
 
 from .config import ConfigError, DEFAULT_MASTER_SEQUENCES
@@ -37,13 +40,7 @@ events: [(event id, 'milk present')] active; action: (name, start, end), name ''
 def load_master_sequences(path=None):
     """(a2sn KitchenObjects, {action: a2sn SequenceGenerator}) from the A2SN master-sequences YAML."""
     try:
-        from a2sn.errors import A2SNError
-        from a2sn.sequences import load_master_sequences as load
-    except ImportError as error:
-        raise ConfigError('the a2sn package is needed for the kitchen tasks (%s); source the workspace '
-                          'or put src/a2sn/src on PYTHONPATH' % error) from None
-    try:
-        return load(path or DEFAULT_MASTER_SEQUENCES)
+        return read_master_sequences(path or DEFAULT_MASTER_SEQUENCES)
     except A2SNError as error:
         raise ConfigError(str(error)) from None
 

@@ -1,15 +1,13 @@
-"""Unit tests of the dataset writer (kitchen_recognition.dataset) without the simulator."""
+"""Unit tests of the recognition dataset writer (kitchen_sim.recognition_dataset) without rendering."""
 import argparse
 import os
-import sys
 import types
 
 import numpy as np
 import pytest
 import yaml
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'src'))
-from kitchen_recognition import dataset  # noqa: E402
+from kitchen_sim import recognition_dataset as dataset
 
 
 def test_parse_seeds_accepts_a_range_and_a_list():

@@ -1,4 +1,4 @@
-"""Labelled object views for training and evaluating the recogniser, rendered by kitchen_sim.
+"""Labelled object views for training and evaluating kitchen_recognition's recogniser.
 
 Each camera view of a static scene (every kitchen object at a random pose on
 the table) becomes an organized PCD (x y z rgb in the camera optical frame,
@@ -10,7 +10,8 @@ direction, ambient and diffuse levels) on top of the simulator's slow
 illumination drift, and the cameras can be moved a little per seed, so two
 seed ranges give disjoint poses, lighting and viewpoints.
 
-No ROS here: the C++ tools read the files with PCL and cv::FileStorage.
+No ROS here: kitchen_recognition's C++ tools read the files with PCL and
+cv::FileStorage, so the recogniser needs no simulator to train on them.
 """
 import argparse
 import json
@@ -21,10 +22,14 @@ import tempfile
 import numpy as np
 import yaml
 
-LIGHTING_STREAM = 7   # rng streams of this tool, beside kitchen_sim's (1..4)
+from .config import DEFAULT_CAMERAS, ConfigError
+from .render import Shading
+from .simulator import Simulator
+
+LIGHTING_STREAM = 7   # rng streams of this tool, beside the simulator's (1..4)
 CAMERA_STREAM = 8
 TIME_STREAM = 9
-ILLUMINATION_PERIOD_S = 40.0   # kitchen_sim's default colour.illumination_period_s
+ILLUMINATION_PERIOD_S = 40.0   # the simulator's default colour.illumination_period_s
 
 
 def write_pcd(path, points, bgr):
@@ -44,7 +49,7 @@ def write_pcd(path, points, bgr):
 
 def scene_cameras(source, rng, jitter_m, colour_noise):
     """Path of a temporary cameras YAML: positions and look-at points moved by up to jitter_m,
-    and the keys of colour_noise (kitchen_sim's noise.colour section) overridden."""
+    and the keys of colour_noise (the noise.colour section of cameras.yaml) overridden."""
     with open(source) as f:
         config = yaml.safe_load(f)
     for camera in config['cameras']:
@@ -59,7 +64,6 @@ def scene_cameras(source, rng, jitter_m, colour_noise):
 
 def random_shading(rng):
     """Ceiling light of one scene: direction within ~35 degrees of vertical, ambient and diffuse levels."""
-    from kitchen_sim.render import Shading
     return Shading(direction=(rng.uniform(-0.7, 0.7), rng.uniform(-0.7, 0.7), 1.0),
                    ambient=rng.uniform(0.3, 0.6), diffuse=rng.uniform(0.45, 0.85))
 
@@ -83,10 +87,7 @@ def view_record(camera, view, truth, min_pixels):
 def make_dataset(out, seeds, frames_per_seed=1, camera_jitter=0.1, min_pixels=20, colour_noise=None, log=print):
     """Render every seed's static scene and write its views under out/views; returns the view count.
 
-    colour_noise: overrides of kitchen_sim's noise.colour parameters (sigma, white_balance_drift, ...)."""
-    from kitchen_sim.config import DEFAULT_CAMERAS
-    from kitchen_sim.simulator import Simulator
-
+    colour_noise: overrides of the noise.colour parameters of cameras.yaml (sigma, white_balance_drift, ...)."""
     views_dir = os.path.join(out, 'views')
     os.makedirs(views_dir, exist_ok=True)
     count, classes = 0, {}
@@ -113,7 +114,7 @@ def make_dataset(out, seeds, frames_per_seed=1, camera_jitter=0.1, min_pixels=20
                 count += 1
         log('seed %d: %d views so far' % (seed, count))
     with open(os.path.join(out, 'dataset.json'), 'w') as f:
-        json.dump({'generator': 'kitchen_recognition make_recognition_dataset', 'seeds': [int(s) for s in seeds],
+        json.dump({'generator': 'kitchen_sim make_recognition_dataset', 'seeds': [int(s) for s in seeds],
                    'frames_per_seed': frames_per_seed, 'camera_jitter_m': camera_jitter,
                    'colour_noise': colour_noise or {}, 'min_pixels': min_pixels, 'views': count,
                    'classes': classes}, f, indent=2)
@@ -144,11 +145,11 @@ def main(argv=None):
     parser.add_argument('--min-pixels', type=int, default=20,
                         help='objects with fewer pixels with depth are left out (default 20)')
     parser.add_argument('--colour-sigma', type=float, default=None,
-                        help="colour pixel noise (0..255), instead of kitchen_sim's cameras.yaml value")
+                        help="colour pixel noise (0..255), instead of the cameras.yaml value")
     parser.add_argument('--white-balance-drift', type=float, default=None,
-                        help="white balance drift (fraction), instead of kitchen_sim's cameras.yaml value")
+                        help="white balance drift (fraction), instead of the cameras.yaml value")
     parser.add_argument('--illumination-amplitude', type=float, default=None,
-                        help="room light variation (fraction), instead of kitchen_sim's cameras.yaml value")
+                        help="room light variation (fraction), instead of the cameras.yaml value")
     args = parser.parse_args(argv)
     if args.frames_per_seed < 1:
         parser.error('--frames-per-seed must be at least 1')
@@ -159,9 +160,8 @@ def main(argv=None):
     try:
         count = make_dataset(args.out, args.seeds, args.frames_per_seed, args.camera_jitter, args.min_pixels,
                              colour_noise, log=lambda message: print('make_recognition_dataset: ' + message, flush=True))
-    except ImportError as error:
-        parser.exit(2, 'make_recognition_dataset: %s (source the workspace, or put src/kitchen_sim/src and '
-                       'src/a2sn/src on PYTHONPATH)\n' % error)
+    except (ConfigError, OSError) as error:
+        parser.exit(2, 'make_recognition_dataset: %s\n' % error)
     print('make_recognition_dataset: %d views in %s' % (count, args.out))
     return 0
 

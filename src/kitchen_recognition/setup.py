@@ -1,4 +1,0 @@
-from setuptools import setup
-from catkin_pkg.python_setup import generate_distutils_setup
-
-setup(**generate_distutils_setup(packages=['kitchen_recognition'], package_dir={'': 'src'}))

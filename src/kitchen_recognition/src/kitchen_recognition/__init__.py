@@ -1,1 +1,0 @@
-"""ROS-free Python side of kitchen_recognition: the simulated training/test dataset writer."""
