@@ -14,10 +14,10 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>genpy</exec_depend>
   <exec_depend>kitchen_diagnostics</exec_depend>
   <exec_depend>kitchen_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-networkx</exec_depend>

@@ -23,6 +23,7 @@
   <exec_depend>rosnode</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <test_depend>kitchen_diagnostics</test_depend>

@@ -7,6 +7,7 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>boost</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
   <depend>kitchen_diagnostics</depend>
@@ -20,6 +21,7 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
 </package>

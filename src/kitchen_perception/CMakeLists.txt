@@ -19,10 +19,12 @@ find_package(catkin REQUIRED COMPONENTS
   pluginlib
   roscpp
   sensor_msgs
+  std_msgs
   tf2
   tf2_eigen
   tf2_ros
   visualization_msgs
+  xmlrpcpp
 )
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -40,7 +42,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
   CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs message_filters nodelet
-                 pcl_conversions pcl_ros roscpp sensor_msgs visualization_msgs
+                 pcl_conversions pcl_ros roscpp sensor_msgs std_msgs visualization_msgs xmlrpcpp
   DEPENDS EIGEN3 OpenCV PCL
   CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )

@@ -13,6 +13,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>boost</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
@@ -27,13 +28,17 @@
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
+  <depend>xmlrpcpp</depend>
 
   <test_depend>kitchen_rgbd</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
 

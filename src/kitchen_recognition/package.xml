@@ -42,7 +42,6 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>rosunit</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
