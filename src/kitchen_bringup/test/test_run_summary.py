@@ -1,11 +1,13 @@
-"""The demo's scoring of a run against ground truth."""
+"""The demo's scoring of a run against ground truth, and evaluate-system's summary of runs."""
+import json
 import os
 import sys
 
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'src'))
-from kitchen_bringup.run_summary import RunSummary, SeenObject, inside  # noqa: E402
+from kitchen_bringup.run_summary import (RunSummary, SeenObject, inside, main, summarise_runs,  # noqa: E402
+                                         summary_lines)
 
 TABLE = [-1.0, 1.0, -0.4, 0.4, 0.85, 1.6]
 MUG = SeenObject('mug', (0.1, 0.0, 0.95))
@@ -77,3 +79,56 @@ def test_longest_pause_between_object_frames():
     for t in (1.0, 1.5, 2.0, 3.2, 3.5):
         summary.add_found(t, [MUG])
     assert summary.objects_result()['max_object_gap_s'] == pytest.approx(1.2)
+
+
+def run_result(action, recognised, edt, found=5, true=6, recall=0.8, precision=0.9):
+    """One scripts/demo result as RunSummary.result() writes it."""
+    return {'true_action': action, 'recognised_action': recognised, 'correct': recognised == action,
+            'edt': edt, 'recognised_before_end': edt is not None and edt < 1.0, 'objects_found': found,
+            'objects_true': true, 'mean_frame_recall': recall, 'mean_frame_precision': precision}
+
+
+def test_summarise_runs_counts_an_unrecognised_run_as_full_edt():
+    summary = summarise_runs([run_result('coffee', 'coffee', 0.2), run_result('cacao', 'cereals', None),
+                              run_result('cereals', 'cereals', 0.4, recall=None)])
+    assert summary['runs'] == 3
+    assert summary['right_first_decision'] == 2 and summary['right_and_held_to_the_end'] == 2
+    assert summary['mean_edt_all_runs'] == pytest.approx((0.2 + 1.0 + 0.4) / 3)
+    assert summary['mean_edt_right_runs'] == pytest.approx(0.3)
+    assert summary['objects_found'] == 15 and summary['objects_true'] == 18
+    assert summary['mean_frame_recall'] == pytest.approx(1.6 / 3)   # a run without frames counts 0
+    assert [r['recognised_action'] for r in summary['per_run']] == ['coffee', 'cereals', 'cereals']
+
+
+def test_summarise_runs_without_a_right_run_has_no_right_mean():
+    summary = summarise_runs([run_result('coffee', '', None)])
+    assert summary['mean_edt_right_runs'] is None and summary['mean_edt_all_runs'] == 1.0
+    assert summary_lines(summary, 'out.json')[0].split() == ['coffee', '->', 'none', 'EDT', '-', 'objects', '5/6']
+
+
+def test_summarise_nothing_is_an_error():
+    with pytest.raises(ValueError):
+        summarise_runs([])
+
+
+def test_main_writes_the_summary_and_prints_one_line_per_run(tmp_path, capsys):
+    paths = []
+    for k, run in enumerate([run_result('coffee', 'coffee', 0.25), run_result('cacao', 'cacao', 0.5)]):
+        paths.append(tmp_path / ('run%d.json' % k))
+        paths[-1].write_text(json.dumps(run))
+    out = tmp_path / 'summary.json'
+    assert main([str(out)] + [str(p) for p in paths]) == 0
+    assert json.loads(out.read_text())['right_and_held_to_the_end'] == 2
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 3 and 'EDT 25.0 %' in lines[0]
+    assert lines[2].startswith('evaluate-system: right first decision 2/2, right and held to the end 2/2, '
+                               'mean EDT 37.5 %')
+
+
+def test_main_names_a_broken_run_file_in_one_line(tmp_path, capsys):
+    broken = tmp_path / 'run.json'
+    broken.write_text('{"true_action": "coffee"')
+    assert main([str(tmp_path / 'summary.json'), str(broken)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith('run_summary: JSONDecodeError')
+    assert not (tmp_path / 'summary.json').exists()

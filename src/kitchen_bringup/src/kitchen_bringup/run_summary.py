@@ -2,9 +2,12 @@
 
 The demo feeds it every fused object frame, every ground-truth object frame, every
 action decision and the ground-truth action; ``result()`` gives the summary that
-``scripts/demo`` prints and writes as JSON.
+``scripts/demo`` prints and writes as JSON. ``summarise_runs`` combines several of them
+for ``scripts/evaluate-system`` (``python3 -m kitchen_bringup.run_summary OUT RUN...``).
 """
+import json
 import math
+import sys
 from dataclasses import dataclass, field
 
 
@@ -108,3 +111,65 @@ class RunSummary:
 
     def result(self):
         return {**self.action_result(), **self.objects_result()}
+
+
+def summarise_runs(runs):
+    """The figures of scripts/evaluate-system over several runs' result() dictionaries."""
+    if not runs:
+        raise ValueError('no runs to summarise')
+    right = [r for r in runs if r['correct'] and r['recognised_before_end']]
+    # A run that never holds the true action to the end counts as EDT 100 %.
+    edts = [r['edt'] if r['recognised_before_end'] else 1.0 for r in runs]
+    mean = lambda values: sum(values) / len(values)
+    return {
+        'runs': len(runs), 'right_first_decision': sum(bool(r['correct']) for r in runs),
+        'right_and_held_to_the_end': len(right),
+        'mean_edt_all_runs': mean(edts),
+        'mean_edt_right_runs': mean([r['edt'] for r in right]) if right else None,
+        'objects_found': sum(r['objects_found'] for r in runs), 'objects_true': sum(r['objects_true'] for r in runs),
+        'mean_frame_recall': mean([r['mean_frame_recall'] or 0 for r in runs]),
+        'mean_frame_precision': mean([r['mean_frame_precision'] or 0 for r in runs]),
+        'per_run': [{k: r[k] for k in ('true_action', 'recognised_action', 'edt', 'objects_found', 'objects_true')}
+                    for r in runs]}
+
+
+def summary_lines(summary, path):
+    """One line per run and the closing line of scripts/evaluate-system."""
+    lines = []
+    for r in summary['per_run']:
+        edt = '-' if r['edt'] is None else '%.1f %%' % (100 * r['edt'])
+        lines.append('  %-8s -> %-8s EDT %-8s objects %d/%d' % (r['true_action'], r['recognised_action'] or 'none',
+                                                                edt, r['objects_found'], r['objects_true']))
+    runs = summary['runs']
+    lines.append('evaluate-system: right first decision %d/%d, right and held to the end %d/%d, mean EDT %.1f %% '
+                 '(unrecognised runs count 100 %%), objects found %d/%d; %s'
+                 % (summary['right_first_decision'], runs, summary['right_and_held_to_the_end'], runs,
+                    100 * summary['mean_edt_all_runs'], summary['objects_found'], summary['objects_true'], path))
+    return lines
+
+
+def main(argv=None):
+    """python3 -m kitchen_bringup.run_summary OUT.json RUN.json...: the summary of scripts/demo runs."""
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) < 2:
+        print('run_summary: usage: python3 -m kitchen_bringup.run_summary OUT.json RUN.json...', file=sys.stderr)
+        return 2
+    out, paths = argv[0], argv[1:]
+    try:
+        runs = []
+        for path in paths:
+            with open(path) as f:
+                runs.append(json.load(f))
+        summary = summarise_runs(runs)
+        with open(out, 'w') as f:
+            json.dump(summary, f, indent=2)
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        # json.JSONDecodeError is a ValueError; a missing key names the field a run lacks
+        print('run_summary: %s: %s' % (type(error).__name__, error), file=sys.stderr)
+        return 1
+    print('\n'.join(summary_lines(summary, out)))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
