@@ -1,6 +1,6 @@
 """scripts/junit.py, the counting of scripts/test: every case once, a rostest by its node's
-report (its own file passes whenever the node wrote one), the reliability cases of issue 8
-found by name."""
+report (its own file passes whenever the node wrote one), the reliability cases (bad inputs,
+faults, malformed files) found by name."""
 import importlib.util
 import pathlib
 

@@ -1,4 +1,5 @@
-"""Nodes refuse to start on a bad file or site parameter (issue 8): the line naming the
+"""Nodes refuse to start on a bad file or site parameter (a site's mistake must stop the node
+with a clear message, never run a stage on wrong settings): the line naming the
 problem is in their log (FATAL) and the stage does not run (it advertises nothing); the
 action_recognition node exits non-zero. Each node runs once, against a private rosmaster
 on a free port, all cases at the same time; the built workspace must be sourced (rosrun).

@@ -1,4 +1,5 @@
-"""The perception tools' input files broken the ways files break (issue 8): the site
+"""The perception tools' input files broken the ways files break (truncated, garbage, wrong
+values; a tool must refuse them, not crash or misread them): the site
 parameter YAML (``--params``, the nodelets' config/default.yaml format) and PCD clouds
 (scenes, the ground-truth clouds of kitchen_bringup). segment_pcd must exit non-zero with
 one stderr line naming the file and the problem. Runs the built tool (devel/lib), no roscore.

@@ -1,4 +1,5 @@
-"""Recogniser model directories broken the ways files break (issue 8): the manifest
+"""Recogniser model directories broken the ways files break (truncated, garbage, missing or
+wrong values; the tools and the nodelet must refuse them with one line, not crash): the manifest
 (recogniser.yaml) and the classifier files (shape.yaml, colour_*.yaml; SVM and histogram
 comparison). bench_recognition loads the model first, as train_recogniser's output and the
 ObjectRecognition nodelet do: it must exit non-zero with one stderr line naming the broken
