@@ -25,4 +25,5 @@ def test_kitchen_sim_imports_only_the_master_sequences_format_of_a2sn():
     assert done.returncode == 0, done.stderr
     loaded = set(done.stdout.split())
     assert 'a2sn.sequences' in loaded, 'kitchen_sim no longer reads the master sequences with a2sn.sequences'
-    assert loaded <= FORMAT_MODULES, 'kitchen_sim pulls in more of a2sn than its format: %s' % sorted(loaded - FORMAT_MODULES)
+    extra = sorted(loaded - FORMAT_MODULES)
+    assert not extra, 'kitchen_sim pulls in more of a2sn than its format: %s' % extra
