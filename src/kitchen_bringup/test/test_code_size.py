@@ -143,31 +143,26 @@ def test_scanner_measures_a_function_from_brace_to_brace():
     assert cxx_functions('Recogniser Recogniser::load(const std::string& dir) {\n}\n')[0][2] == 'Recogniser::load'
 
 
-def test_scanner_counts_blocks_and_lambdas_in_the_function_around_them():
-    code = ('void f() {\n  if (x) {\n    y();\n  }\n  auto g = [](int a) {\n    return a;\n  };\n'
-            '  for (;;) { break; }\n}\n')
-    assert lengths(code) == [(1, 9)]
+SCANNER_CASES = {
+    'blocks and lambdas count in the function around them':
+        ('void f() {\n  if (x) {\n    y();\n  }\n  auto g = [](int a) {\n    return a;\n  };\n'
+         '  for (;;) { break; }\n}\n', [(1, 9)]),
+    'braces in comments, strings and characters are not code':
+        ('void f() {  // }\n  /* { */ s = "}{";\n  c = \'{\';\n}\n', [(1, 4)]),
+    'methods in classes and namespaces, not the classes':
+        ('namespace n {\nclass A : public B {\n public:\n  int get() const override {\n    return 1;\n  }\n'
+         '  enum class E { a, b };\n};\n}  // namespace n\n', [(4, 3)]),
+    'a constructor with brace-initialised members':
+        ('A::A(int a)\n    : a_(a), b_{a, 2}, c_{} {\n  run();\n  more();\n}\n', [(2, 4)]),
+    'test macros and trailing return types':
+        ('TEST(Suite, Case) {\n  EXPECT_TRUE(x);\n}\nauto f() -> int {\n  return 1;\n}\n', [(1, 3), (4, 3)]),
+}
 
 
-def test_scanner_ignores_braces_in_comments_strings_and_characters():
-    code = 'void f() {  // }\n  /* { */ s = "}{";\n  c = \'{\';\n}\n'
-    assert lengths(code) == [(1, 4)]
-
-
-def test_scanner_finds_methods_in_classes_and_namespaces_but_not_the_classes():
-    code = ('namespace n {\nclass A : public B {\n public:\n  int get() const override {\n    return 1;\n  }\n'
-            '  enum class E { a, b };\n};\n}  // namespace n\n')
-    assert lengths(code) == [(4, 3)]
-
-
-def test_scanner_measures_a_constructor_with_an_initializer_list():
-    code = 'A::A(int a)\n    : a_(a), b_{a, 2}, c_{} {\n  run();\n  more();\n}\n'
-    assert lengths(code) == [(2, 4)]
-
-
-def test_scanner_measures_test_macros_and_trailing_return_types():
-    code = 'TEST(Suite, Case) {\n  EXPECT_TRUE(x);\n}\nauto f() -> int {\n  return 1;\n}\n'
-    assert lengths(code) == [(1, 3), (4, 3)]
+@pytest.mark.parametrize('case', sorted(SCANNER_CASES))
+def test_scanner_cases(case):
+    code, expected = SCANNER_CASES[case]
+    assert lengths(code) == expected
 
 
 def test_python_functions_include_methods_and_nested_functions():
