@@ -16,8 +16,9 @@ import xml.etree.ElementTree as ET
 # ANSI colour codes and other control characters are not allowed in XML text.
 NOT_XML = re.compile(r'\x1b\[[0-9;]*[A-Za-z]|[\x00-\x08\x0b\x0c\x0e-\x1f]')
 
-# Reliability cases (bad inputs, faults, malformed files) are found by name: a test case whose gtest suite, pytest file,
-# rostest test-name or own name holds one of these words counts in that category.
+# Reliability cases (bad inputs, faults, malformed files) are found by name: a test case whose
+# gtest suite, pytest file, rostest test-name or own name holds one of these words counts in
+# that category.
 RELIABILITY = (('bad inputs', (('bad', 'input'), ('fuzz',))), ('faults', (('fault',),)),
                ('malformed files', (('malformed',), ('bad', 'file'))))
 WORD = re.compile(r'[A-Z]?[a-z0-9]+|[A-Z]+(?![a-z])')
