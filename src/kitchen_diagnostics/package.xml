@@ -15,11 +15,13 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
+  <depend>boost</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>roscpp</depend>
+  <depend>xmlrpcpp</depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>kitchen_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.13)
 project(kitchen_perception)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -18,6 +18,7 @@ find_package(catkin REQUIRED COMPONENTS
   pluginlib
   roscpp
   sensor_msgs
+  std_msgs
   tf2
   tf2_eigen
   tf2_ros
@@ -39,7 +40,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
   CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs nodelet
-                 pcl_conversions pcl_ros roscpp sensor_msgs tf2_ros visualization_msgs
+                 pcl_conversions pcl_ros roscpp sensor_msgs std_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3 OpenCV PCL
   CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
