@@ -5,7 +5,7 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/action_text scripts/bench_monitor scripts/demo_monitor scripts/master_watchdog scripts/rviz_snapshot scripts/soak_monitor
+catkin_install_python(PROGRAMS scripts/action_text scripts/bench_monitor scripts/demo_monitor scripts/master_watchdog scripts/multihost_monitor scripts/rviz_snapshot scripts/soak_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/env_loader DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

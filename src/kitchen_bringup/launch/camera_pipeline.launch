@@ -10,7 +10,27 @@
        doc="world-frame reference cloud for the ICP refinement of the camera pose; empty keeps the tf calibration"/>
   <arg name="recognition_method" default="improved_reject" doc="improved_reject (hands and arms: unknown) | improved | thesis"/>
 
+  <!-- Several hosts (scripts/multihost): the camera's input on its own host, as a Kinect plugged
+       into it, so that its clouds never cross the network. -->
+  <arg name="input_here" default="false" doc="true: start this camera's input here: source:=sim a simulator of this camera alone, rendering at each /clock time of core.launch's simulator (cameras_apart:=true); source:=bag this camera's topics of the bag, paused until CAMERA_play/pause_playback is called with false"/>
+  <arg name="task" default="coffee" doc="input_here, source:=sim: simulated task"/>
+  <arg name="seed" default="3" doc="input_here, source:=sim: simulation seed"/>
+  <arg name="bag" default="$(dirname)/../../../test_bags/coffee_3cam.bag" doc="input_here, source:=bag: the bag"/>
+  <arg name="bag_rate" default="1.0" doc="input_here, source:=bag: rosbag play rate"/>
+
   <machine name="$(arg machine)" address="$(arg machine)" env-loader="$(find kitchen_bringup)/scripts/env_loader" default="true"/>
+
+  <group if="$(arg input_here)">
+    <node if="$(eval source == 'sim')" pkg="kitchen_sim" type="sim_node" name="$(arg camera)_sim" output="log" required="true">
+      <param name="camera" value="$(arg camera)"/>
+      <param name="task" value="$(arg task)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="realtime" value="false"/>
+      <param name="loop" value="false"/>
+    </node>
+    <node if="$(eval source == 'bag')" pkg="rosbag" type="play" name="$(arg camera)_play" output="log"
+          args="--quiet --pause --rate $(arg bag_rate) $(arg bag) --topics /$(arg camera)/sd/camera_info /$(arg camera)/sd/image_color_rect/compressed /$(arg camera)/sd/image_depth/compressed"/>
+  </group>
 
   <include file="$(find kitchen_perception)/launch/camera.launch">
     <arg name="camera" value="$(arg camera)"/>

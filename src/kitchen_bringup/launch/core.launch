@@ -16,6 +16,7 @@
   <arg name="min_confidence" default="0.6" doc="A2SN events ignore object labels less confident than this"/>
   <arg name="camera_timeout" default="$(eval 0.5 if source == 'kinect2' else 2.0)" doc="dispatcher: a camera silent this long (s) is left out"/>
   <arg name="core_machine" default="localhost" doc="host of every node here"/>
+  <arg name="cameras_apart" default="false" doc="true: each camera's input runs on its camera host (camera_pipeline.launch input_here:=true): the simulator here publishes only the ground truth, tf and /clock, the bag here plays only those, paused like the cameras' until ~pause_playback is set false"/>
 
   <param name="use_sim_time" value="$(eval source != 'kinect2')"/>
 
@@ -28,10 +29,12 @@
       <param name="rate" value="$(arg sim_rate)"/>
       <param name="realtime" value="false"/>
       <param name="loop" value="false"/>
+      <param name="publish_cameras" value="$(eval not cameras_apart)"/>
     </node>
     <arg name="loop_option" value="$(eval '--loop' if bag_loop else '')"/>
+    <arg name="bag_topics" value="$(eval '--pause --topics /tf /tf_static /kitchen_sim/ground_truth/objects /kitchen_sim/ground_truth/events /kitchen_sim/ground_truth/action' if cameras_apart else '')"/>
     <node if="$(eval source == 'bag')" pkg="rosbag" type="play" name="play" output="log"
-          args="--clock --quiet --delay 3 --rate $(arg bag_rate) $(arg loop_option) $(arg bag)"/>
+          args="--clock --quiet --delay 3 --rate $(arg bag_rate) $(arg loop_option) $(arg bag) $(arg bag_topics)"/>
 
     <node pkg="kitchen_dispatcher" type="dispatcher" name="dispatcher" output="log" respawn="true">
       <rosparam command="load" file="$(find kitchen_dispatcher)/config/dispatcher.yaml"/>

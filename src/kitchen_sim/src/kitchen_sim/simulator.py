@@ -57,8 +57,12 @@ class Simulator:
         return render_view(camera, prims if prims is not None else self.primitives(state), self.noise, rng, gain,
                            self.shading, self._rays, self._radius, self._labels)
 
-    def frame(self, t):
+    def frame(self, t, only=None):
+        """only: the name of the one camera to render (a camera host's own); the ground truth then
+        is None, since visibility needs every view."""
         state = self.timeline.state(t)
         prims = self.primitives(state)
-        views = {camera.name: self.render(i, state, prims) for i, camera in enumerate(self.cameras)}
-        return Frame(t, state, views, frame_truth(self.kitchen, state, self.cameras, views))
+        views = {camera.name: self.render(i, state, prims) for i, camera in enumerate(self.cameras)
+                 if only in (None, camera.name)}
+        truth = frame_truth(self.kitchen, state, self.cameras, views) if only is None else None
+        return Frame(t, state, views, truth)
