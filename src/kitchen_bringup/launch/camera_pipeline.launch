@@ -21,6 +21,8 @@
   <machine name="$(arg machine)" address="$(arg machine)" env-loader="$(find kitchen_bringup)/scripts/env_loader" default="true"/>
 
   <group if="$(arg input_here)">
+    <!-- set here too: this host's nodes may start before core.launch sets it -->
+    <param if="$(eval source != 'kinect2')" name="/use_sim_time" value="true"/>
     <node if="$(eval source == 'sim')" pkg="kitchen_sim" type="sim_node" name="$(arg camera)_sim" output="log" required="true">
       <param name="camera" value="$(arg camera)"/>
       <param name="task" value="$(arg task)"/>

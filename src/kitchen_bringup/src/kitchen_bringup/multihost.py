@@ -11,6 +11,7 @@ import urllib.parse
 from kitchen_bringup.soak import rate_and_latency
 
 DISPATCHER_DROP, DISPATCHER_BACK = 'no objects from', 'objects from'
+RECOVERY_S = 10.0   # a fault's pause is looked for from the cut until this long after the restore
 
 
 def read_records(path):
@@ -62,6 +63,17 @@ def longest_pause(times, start, end):
     return max(b - a for a, b in zip(inside, inside[1:])) if len(inside) > 1 else end - start
 
 
+def longest_stamp_gap(messages, start, end):
+    """Longest step between the stamps (scene time) of consecutive messages, among those that
+    arrived in [start, end] and the last one before; None without one before start."""
+    messages = sorted(messages, key=lambda r: r['wall'])
+    before = [r for r in messages if r['wall'] <= start]
+    if not before:
+        return None
+    stamps = [before[-1]['stamp']] + [r['stamp'] for r in messages if start < r['wall'] <= end]
+    return max((b - a for a, b in zip(stamps, stamps[1:])), default=None)
+
+
 def object_latencies(records):
     """Seconds from the wall time the clock reached a frame's stamp on the core host (the frame's
     capture) to the arrival of /kitchen/objects with that stamp."""
@@ -99,14 +111,16 @@ def fault_figures(records, fault):
     restore; end is when the host is back): pause of /kitchen/objects, dispatcher, A2SN."""
     objects = topic_records(records, '/kitchen/objects')
     after = [r['wall'] for r in objects if r['wall'] > fault['end']]
+    until = fault['end'] + RECOVERY_S
     figures = {'fault': fault['name'], 'host': fault['camera'] or 'master',
-               'objects_pause_s': longest_pause([r['wall'] for r in objects], fault['start'], fault['end']),
+               'objects_pause_s': longest_pause([r['wall'] for r in objects], fault['start'], until),
+               'objects_pause_scene_s': longest_stamp_gap(objects, fault['start'], until),
                'objects_again_after_restore_s': after[0] - fault['end'] if after else None}
     if fault['camera']:
         left, back = dispatcher_events(records, fault['camera'], fault['start'])
         figures['camera_left_out_after_s'] = None if left is None else left - fault['start']
         figures['camera_fused_again_after_restore_s'] = None if back is None else back - fault['end']
-    figures['actions_during'], figures['recognised_during'] = recognised_during(records, fault['start'], fault['end'])
+    figures['actions_during'], figures['recognised_during'] = recognised_during(records, fault['start'], until)
     return figures
 
 
@@ -142,6 +156,8 @@ def network_summary(records, samples, hosts, cameras, start, end, faults=()):
             'cameras_send_bytes_per_s': sum(rates.get(c, 0.0) for c in cameras) if rates else None,
             'total_send_bytes_per_s': sum(rates.values()) if rates else None,
             'camera_objects_heard_on_core': cameras_heard(records, cameras),
+            'cameras_in_fused_objects': sorted({c for r in topic_records(records, '/kitchen/objects')
+                                                for c in r['cameras']}),
             'objects_latency': rate_and_latency(latencies, max(end - start, 1e-9)),
             'crossing_topics': crossing[-1] if crossing else {},
             'faults': [fault_figures(records, fault) for fault in faults]}
@@ -169,8 +185,9 @@ def summary_lines(network):
         _ms(latency['latency_mean_ms']), _ms(latency['latency_p95_ms']), latency['messages']))
     lines.append('crossing: ' + (', '.join(sorted(network['crossing_topics'])) or 'none seen'))
     for fault in network['faults']:
-        line = 'fault %s (%s): /kitchen/objects longest pause %s s, objects %s s after the restore' % (
-            fault['fault'], fault['host'], _s(fault['objects_pause_s']), _s(fault['objects_again_after_restore_s']))
+        line = 'fault %s (%s): /kitchen/objects longest pause %s s (%s s of scene time), again %s s after the restore' % (
+            fault['fault'], fault['host'], _s(fault['objects_pause_s']), _s(fault['objects_pause_scene_s']),
+            _s(fault['objects_again_after_restore_s']))
         if 'camera_left_out_after_s' in fault:
             line += ', left out %s s after the cut, fused again %s s after the restore' % (
                 _s(fault['camera_left_out_after_s']), _s(fault['camera_fused_again_after_restore_s']))
