@@ -63,13 +63,15 @@ def test_crossing_topics_pair_publisher_and_subscriber_hosts():
 
 
 def test_summary_lines_name_every_host_and_fault():
-    records = [{'clock': 100.0, 'wall': 10.0}, objects(10.3, 100.0), {'topic': '/cam1/objects', 'wall': 10.2, 'stamp': 100.0}]
+    records = [{'clock': 100.0, 'wall': 10.0}, objects(10.3, 100.0), {'topic': '/cam1/objects', 'wall': 10.2, 'stamp': 100.0},
+               {'crossing': {'/clock': ['core>cam1']}, 'wall': 10.0}, {'crossing': {'/tf': ['core>cam1']}, 'wall': 11.0}]
     samples = [(10.0, {'master': 0, 'cam1': 0}), (12.0, {'master': 200, 'cam1': 4000})]
     network = multihost.network_summary(records, samples, ['master', 'cam1'], ['cam1'], 9.0, 13.0)
     assert network['send_bytes_per_s'] == {'master': 100.0, 'cam1': 2000.0}
     assert network['cameras_send_bytes_per_s'] == 2000.0
     assert network['camera_objects_heard_on_core'] == {'cam1': 1}
     assert network['cameras_in_fused_objects'] == ['cam1', 'cam2', 'cam3']
+    assert network['crossing_topics'] == {'/clock': ['core>cam1'], '/tf': ['core>cam1']}
     lines = multihost.summary_lines(network)
     assert 'master 100' in lines[0] and 'cam1 2000' in lines[0]
     assert 'mean 300 ms' in lines[3]

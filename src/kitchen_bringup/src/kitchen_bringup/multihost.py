@@ -150,7 +150,10 @@ def crossing_topics(system_state, node_uris):
 def network_summary(records, samples, hosts, cameras, start, end, faults=()):
     """The multihost part of the run's JSON."""
     latencies = object_latencies(records)
-    crossing = [r['crossing'] for r in records if 'crossing' in r]
+    crossing = {}   # over the whole run: a topic crosses while both ends run
+    for record in records:
+        for topic, pairs in record.get('crossing', {}).items():
+            crossing[topic] = sorted(set(crossing.get(topic, [])) | set(pairs))
     rates = send_rates(samples, start, end)
     return {'send_bytes_per_s': {host: rates.get(host) for host in hosts},
             'cameras_send_bytes_per_s': sum(rates.get(c, 0.0) for c in cameras) if rates else None,
@@ -159,7 +162,7 @@ def network_summary(records, samples, hosts, cameras, start, end, faults=()):
             'cameras_in_fused_objects': sorted({c for r in topic_records(records, '/kitchen/objects')
                                                 for c in r['cameras']}),
             'objects_latency': rate_and_latency(latencies, max(end - start, 1e-9)),
-            'crossing_topics': crossing[-1] if crossing else {},
+            'crossing_topics': crossing,
             'faults': [fault_figures(records, fault) for fault in faults]}
 
 
