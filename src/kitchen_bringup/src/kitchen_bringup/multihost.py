@@ -197,3 +197,42 @@ def summary_lines(network):
         lines.append(line + ', action recognised in %d of %d messages meanwhile' % (
             fault['recognised_during'], fault['actions_during']))
     return lines
+
+
+def main(argv=None):
+    """python3 -m kitchen_bringup.multihost RUN_DIR JSON [--one-host]: adds the network figures of
+    a run's records to its JSON summary and prints them (scripts/multihost calls it at the end)."""
+    import argparse
+    import os
+    import sys
+    parser = argparse.ArgumentParser(prog='kitchen_bringup.multihost', description=main.__doc__.split(':')[0])
+    parser.add_argument('run_dir')
+    parser.add_argument('json')
+    parser.add_argument('--hosts', default='master core cam1 cam2 cam3')
+    parser.add_argument('--cameras', default='cam1 cam2 cam3')
+    parser.add_argument('--one-host', action='store_true', help='one namespace: no link to count')
+    args = parser.parse_args(argv)
+    records = read_records(os.path.join(args.run_dir, 'records.jsonl'))
+    clock = [r['wall'] for r in records if 'clock' in r]
+    arrivals = [r['wall'] for r in topic_records(records, '/kitchen/objects')]
+    if not clock or not arrivals:
+        print('multihost: no fused objects reached the core host (logs: %s)' % args.run_dir, file=sys.stderr)
+        return 1
+    faults_path = os.path.join(args.run_dir, 'faults.jsonl')
+    faults = read_records(faults_path) if os.path.exists(faults_path) else []
+    samples = [] if args.one_host else read_counters(os.path.join(args.run_dir, 'counters.txt'))
+    network = network_summary(records, samples, args.hosts.split(), args.cameras.split(), clock[0], arrivals[-1],
+                              faults)
+    result = {}
+    if os.path.exists(args.json):
+        with open(args.json) as existing:
+            result = json.load(existing)
+    result['network'] = network
+    with open(args.json, 'w') as out:
+        json.dump(result, out, indent=2)
+    print('\n'.join(summary_lines(network)))
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
