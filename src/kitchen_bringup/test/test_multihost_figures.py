@@ -45,13 +45,16 @@ def test_fault_figures_of_a_camera_cut():
     records += [{'topic': '/rosout', 'wall': 6.0, 'msg': 'no objects from cam2 for 0.5 s: fusing cam1 cam3'},
                 {'topic': '/rosout', 'wall': 16.5, 'msg': 'objects from cam2 again: fusing cam1 cam2 cam3'},
                 {'topic': '/kitchen/action', 'wall': 8.0, 'stamp': 1.0, 'recognised': 'coffee'},
-                {'topic': '/kitchen/action', 'wall': 9.0, 'stamp': 1.0, 'recognised': ''}]
+                {'topic': '/kitchen/action', 'wall': 9.0, 'stamp': 1.0, 'recognised': ''},
+                {'crossing': {'/cam2/objects': ['cam2>core']}, 'wall': 14.0},
+                {'crossing': {'/cam1/objects': ['cam1>core'], '/cam2/objects': ['cam2>core']}, 'wall': 20.0}]
     figures = multihost.fault_figures(records, {'name': 'link', 'camera': 'cam2', 'start': 5.2, 'end': 15.2})
     assert figures['objects_pause_s'] == pytest.approx(0.5)
     assert figures['objects_pause_scene_s'] == pytest.approx(0.25)
     assert figures['camera_left_out_after_s'] == pytest.approx(0.8)
     assert figures['camera_fused_again_after_restore_s'] == pytest.approx(1.3)
     assert (figures['actions_during'], figures['recognised_during']) == (2, 1)
+    assert figures['crossing_topics_after_restore'] == ['/cam1/objects', '/cam2/objects']
 
 
 def test_crossing_topics_pair_publisher_and_subscriber_hosts():

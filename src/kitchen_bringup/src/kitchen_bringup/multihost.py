@@ -121,6 +121,9 @@ def fault_figures(records, fault):
         figures['camera_left_out_after_s'] = None if left is None else left - fault['start']
         figures['camera_fused_again_after_restore_s'] = None if back is None else back - fault['end']
     figures['actions_during'], figures['recognised_during'] = recognised_during(records, fault['start'], until)
+    # the master's graph after the restore: a restarted master knows the other hosts' topics again
+    graphs = [r['crossing'] for r in records if 'crossing' in r and r['wall'] > fault['end']]
+    figures['crossing_topics_after_restore'] = sorted(graphs[0]) if graphs else None
     return figures
 
 
@@ -194,8 +197,9 @@ def summary_lines(network):
         if 'camera_left_out_after_s' in fault:
             line += ', left out %s s after the cut, fused again %s s after the restore' % (
                 _s(fault['camera_left_out_after_s']), _s(fault['camera_fused_again_after_restore_s']))
-        lines.append(line + ', action recognised in %d of %d messages meanwhile' % (
-            fault['recognised_during'], fault['actions_during']))
+        after = fault['crossing_topics_after_restore']
+        lines.append(line + ', action recognised in %d of %d messages meanwhile; topics across hosts after it: %s' % (
+            fault['recognised_during'], fault['actions_during'], '-' if after is None else len(after)))
     return lines
 
 
