@@ -32,7 +32,8 @@
       <param name="publish_cameras" value="$(eval not cameras_apart)"/>
     </node>
     <arg name="loop_option" value="$(eval '--loop' if bag_loop else '')"/>
-    <arg name="bag_topics" value="$(eval '--pause --topics /tf /tf_static /kitchen_sim/ground_truth/objects /kitchen_sim/ground_truth/events /kitchen_sim/ground_truth/action' if cameras_apart else '')"/>
+    <!-- cameras apart: /clock at 20 Hz, not rosbag's 100 Hz, which to every node of the camera hosts was most of the traffic -->
+    <arg name="bag_topics" value="$(eval '--hz 20 --pause --topics /tf /tf_static /kitchen_sim/ground_truth/objects /kitchen_sim/ground_truth/events /kitchen_sim/ground_truth/action' if cameras_apart else '')"/>
     <node if="$(eval source == 'bag')" pkg="rosbag" type="play" name="play" output="log"
           args="--clock --quiet --delay 3 --rate $(arg bag_rate) $(arg loop_option) $(arg bag) $(arg bag_topics)"/>
 
