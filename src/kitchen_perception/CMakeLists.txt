@@ -35,10 +35,11 @@ generate_dynamic_reconfigure_options(
   cfg/ObjectSegmentation.cfg
 )
 
-# The ROS-free library first: cmake/kitchen_perception-extras.cmake exports it alone.
+# The ROS-free library first and the tools' helpers third: cmake/kitchen_perception-extras.cmake
+# exports each alone.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
+  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_tools
   CATKIN_DEPENDS dynamic_reconfigure geometry_msgs kitchen_diagnostics kitchen_msgs message_filters nodelet
                  pcl_conversions pcl_ros roscpp sensor_msgs visualization_msgs
   DEPENDS EIGEN3 OpenCV PCL
@@ -72,8 +73,10 @@ add_library(${PROJECT_NAME}_nodelets
 add_dependencies(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME} ${catkin_LIBRARIES})
 
-# Command-line tools; all but capture_ground_truth need no ROS master.
+# Command-line tools; all but capture_ground_truth need no ROS master. Their helpers
+# (tool_util.h: options, JSON) are the later packages' tools' too.
 add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_util.cpp)
+set_target_properties(${PROJECT_NAME}_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 set(TOOLS bench_segmentation capture_ground_truth evaluate_segmentation segment_pcd)
 foreach(tool ${TOOLS})
@@ -82,7 +85,7 @@ foreach(tool ${TOOLS})
 endforeach()
 target_link_libraries(capture_ground_truth ${catkin_LIBRARIES})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelets ${PROJECT_NAME}_tools
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

@@ -3,7 +3,7 @@
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/synthetic_scene.h"
 #include "kitchen_perception/pcd_file.h"
-#include "tool_util.h"
+#include "kitchen_perception/tool_util.h"
 
 #include <opencv2/core/utility.hpp>
 

@@ -2,7 +2,7 @@
 // the empty scene and saves them, in the world frame, as the Calibration
 // nodelet's ground-truth cloud. See kUsage.
 #include "kitchen_perception/types.h"
-#include "tool_util.h"
+#include "kitchen_perception/tool_util.h"
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>

@@ -2,7 +2,7 @@
 // of the segmentation on the labelled mOSD scenes.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/pcd_file.h"
-#include "tool_util.h"
+#include "kitchen_perception/tool_util.h"
 
 #include <opencv2/imgcodecs.hpp>
 

@@ -1,9 +1,11 @@
-#include "tool_util.h"
+#include "kitchen_perception/tool_util.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -13,19 +15,31 @@ namespace kitchen_perception
 {
 namespace tools
 {
-Args::Args(int argc, char** argv, const std::vector<std::string>& flags)
+namespace
+{
+bool contains(const std::vector<std::string>& names, const std::string& name)
+{
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool isOption(const char* arg)
+{
+  return std::string(arg).rfind("--", 0) == 0;
+}
+}  // namespace
+
+Args::Args(int argc, char** argv, const std::vector<std::string>& flags) : program_(argc > 0 ? argv[0] : "tool")
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if (a.rfind("--", 0) != 0)
+    if (!isOption(argv[i]))
     {
       positional.push_back(a);
       continue;
     }
     const std::string key = a.substr(2);
-    const bool is_flag = std::find(flags.begin(), flags.end(), key) != flags.end();
-    if (is_flag)
+    if (contains(flags, key))
       options[key] = "";
     else if (i + 1 < argc)
       options[key] = argv[++i];
@@ -34,10 +48,77 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& flags)
   }
 }
 
+Args::Args(int argc, char** argv, const std::string& usage, const std::vector<std::string>& valued,
+           const std::vector<std::string>& flags, const std::vector<std::string>& lists)
+  : program_(argc > 0 ? argv[0] : "tool"), usage_(usage)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help")
+    {
+      std::cout << "usage: " << program_ << " " << usage_ << "\n";
+      std::exit(0);
+    }
+    if (!isOption(argv[i]))
+      fail("unexpected argument '" + arg + "'");
+    const std::string key = arg.substr(2);
+    if (contains(lists, key))
+    {
+      std::vector<std::string>& values = lists_[key];
+      while (i + 1 < argc && !isOption(argv[i + 1]))
+        values.push_back(argv[++i]);
+      if (values.empty())
+        fail("option " + arg + " needs a value");
+      options[key] = values.front();
+    }
+    else if (contains(flags, key))
+      options[key] = "";
+    else if (!contains(valued, key))
+      fail("unknown option " + arg);
+    else if (i + 1 >= argc)
+      fail("option " + arg + " needs a value");
+    else
+      options[key] = argv[++i];
+  }
+}
+
 std::string Args::get(const std::string& key, const std::string& fallback) const
 {
   const auto it = options.find(key);
   return it == options.end() ? fallback : it->second;
+}
+
+std::string Args::required(const std::string& key) const
+{
+  const auto it = options.find(key);
+  if (it == options.end())
+    fail("option --" + key + " is required");
+  return it->second;
+}
+
+double Args::number(const std::string& key, double fallback) const
+{
+  const auto it = options.find(key);
+  if (it == options.end())
+    return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0')
+    fail("option --" + key + " expects a number, got '" + it->second + "'");
+  return value;
+}
+
+std::vector<std::string> Args::list(const std::string& key) const
+{
+  const auto it = lists_.find(key);
+  return it == lists_.end() ? std::vector<std::string>() : it->second;
+}
+
+void Args::fail(const std::string& message) const
+{
+  std::cerr << program_ << ": " << message << "\nusage: " << program_ << " " << usage_ << "\n";
+  std::exit(2);
 }
 
 void Json::separate()
@@ -52,33 +133,18 @@ void Json::separate()
   first_.back() = false;
 }
 
-Json& Json::beginObject()
+Json& Json::open(char bracket)
 {
   separate();
-  out_ << "{";
+  out_ << bracket;
   first_.push_back(true);
   return *this;
 }
 
-Json& Json::endObject()
+Json& Json::close(char bracket)
 {
   first_.pop_back();
-  out_ << "}";
-  return *this;
-}
-
-Json& Json::beginArray()
-{
-  separate();
-  out_ << "[";
-  first_.push_back(true);
-  return *this;
-}
-
-Json& Json::endArray()
-{
-  first_.pop_back();
-  out_ << "]";
+  out_ << bracket;
   return *this;
 }
 
@@ -93,10 +159,22 @@ Json& Json::key(const std::string& k)
 Json& Json::value(double v)
 {
   separate();
-  if (std::isfinite(v))
-    out_ << std::setprecision(6) << v;
-  else
+  if (!std::isfinite(v))
+  {
     out_ << "null";
+    return *this;
+  }
+  std::ostringstream text;
+  text << std::setprecision(6) << v;
+  const std::string number = text.str();
+  out_ << number << (number.find_first_of(".e") == std::string::npos ? ".0" : "");
+  return *this;
+}
+
+Json& Json::value(std::size_t v)
+{
+  separate();
+  out_ << v;
   return *this;
 }
 
@@ -119,6 +197,14 @@ Json& Json::value(const std::string& v)
   }
   out_ << "\"";
   return *this;
+}
+
+void writeFile(const std::string& path, const std::string& text)
+{
+  std::ofstream out(path);
+  out << text;
+  if (!out.flush())
+    throw std::runtime_error("cannot write " + path);
 }
 
 Progress::Progress(const std::string& what, std::size_t total)
