@@ -234,6 +234,42 @@ TEST(ConfusionMatrix, PerClassAndMeanAccuracyCountUnknownAsWrong)
   EXPECT_THROW(m.add("c", "a"), std::invalid_argument);
 }
 
+TEST(ConfusionMatrix, MeanWithoutAClassAndLowestClassSkipClassesWithoutSamples)
+{
+  ConfusionMatrix m({ "a", "b", "cereals", "absent" });
+  m.add("a", "a");
+  m.add("b", "b");
+  m.add("b", "a");
+  m.add("cereals", kUnknownLabel);
+  EXPECT_DOUBLE_EQ(m.meanClassAccuracy("cereals"), 0.75);
+  EXPECT_DOUBLE_EQ(m.meanClassAccuracy(), 0.5);
+  EXPECT_DOUBLE_EQ(m.lowestClassAccuracy(), 0.0);
+  EXPECT_EQ(m.total(), 4);
+  EXPECT_DOUBLE_EQ(ConfusionMatrix({ "a" }).lowestClassAccuracy(), 1.0);
+}
+
+TEST(EnumNames, EveryNameReadsBackAndUnknownNamesAreRefused)
+{
+  for (Shape shape : { Shape::kUnknown, Shape::kBox, Shape::kCylinder })
+    EXPECT_EQ(shapeFromName(shapeName(shape)), shape);
+  EXPECT_EQ(shapeFromName("cube"), Shape::kBox);
+  EXPECT_EQ(shapeFromName("sphere"), Shape::kUnknown);
+  for (auto metric : { HistogramMetric::kCorrelation, HistogramMetric::kChiSquare, HistogramMetric::kIntersection,
+                       HistogramMetric::kBhattacharyya })
+    EXPECT_EQ(metricFromName(metricName(metric)), metric);
+  try
+  {
+    metricFromName("euclid");
+    ADD_FAILURE() << "an unknown metric was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("(known: correlation, chi_square, intersection, bhattacharyya)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ConfusionMatrix, ImageHasOneCellPerEntry)
 {
   ConfusionMatrix m({ "a", "b", "c" });

@@ -4,6 +4,7 @@
 // confidence and the two recogniser stages can be combined.
 #pragma once
 
+#include "kitchen_recognition/enum_names.h"
 #include "kitchen_recognition/object_view.h"
 
 #include <opencv2/core.hpp>
@@ -81,12 +82,6 @@ public:
   explicit SvmClassifier(const SvmParams& params = SvmParams()) : params_(params) {}
   std::string type() const override { return "svm"; }
 
-protected:
-  void fit(const cv::Mat& samples, const std::vector<int>& labels) override;
-  std::vector<float> evaluate(const cv::Mat& sample) const override;
-  void writeModel(cv::FileStorage& fs) const override;
-  void readModel(const cv::FileNode& node, const std::string& where) override;
-
 private:
   struct Machine
   {
@@ -97,6 +92,14 @@ private:
   std::pair<double, double> chooseParameters(const cv::Mat& samples, const cv::Mat& responses) const;
   Machine trainMachine(const cv::Mat& samples, const cv::Mat& positive, double c, double gamma) const;
   static double decision(const Machine& machine, const cv::Mat& sample);
+
+  // Classifier's steps, called by its train, probabilities, save and load only.
+  /// trainAuto's C and gamma on the whole problem, then the machines and their sigmoids.
+  void fit(const cv::Mat& samples, const std::vector<int>& labels) override;
+  /// Each machine's sigmoid probability, normalised over the classes.
+  std::vector<float> evaluate(const cv::Mat& sample) const override;
+  void writeModel(cv::FileStorage& fs) const override;
+  void readModel(const cv::FileNode& node, const std::string& where) override;
 
   SvmParams params_;
   std::vector<Machine> machines_;  ///< one (two classes) or one per class
@@ -110,7 +113,17 @@ enum class HistogramMetric
   kIntersection,
   kBhattacharyya,
 };
-const char* metricName(HistogramMetric metric);
+/// How the metrics are named in model files.
+inline constexpr EnumNames<HistogramMetric, 4> kMetricNames = {
+  { { HistogramMetric::kCorrelation, "correlation" },
+    { HistogramMetric::kChiSquare, "chi_square" },
+    { HistogramMetric::kIntersection, "intersection" },
+    { HistogramMetric::kBhattacharyya, "bhattacharyya" } }
+};
+inline const char* metricName(HistogramMetric metric)
+{
+  return nameOf(metric, kMetricNames);
+}
 /// Throws std::invalid_argument for an unknown name.
 HistogramMetric metricFromName(const std::string& name);
 
@@ -128,13 +141,15 @@ public:
   std::string type() const override { return "hcomp"; }
   HistogramMetric metric() const { return metric_; }
 
-protected:
+private:
+  // Classifier's steps, called by its train, probabilities, save and load only.
+  /// Keeps the references (class means or every sample) and fits the softmax temperature.
   void fit(const cv::Mat& samples, const std::vector<int>& labels) override;
+  /// The softmax of the best similarity per class.
   std::vector<float> evaluate(const cv::Mat& sample) const override;
   void writeModel(cv::FileStorage& fs) const override;
   void readModel(const cv::FileNode& node, const std::string& where) override;
 
-private:
   /// Larger is more similar, for every metric.
   double similarity(const cv::Mat& a, const cv::Mat& b) const;
   /// Best similarity per class; `skip` (a reference row) is left out.

@@ -24,12 +24,17 @@ public:
   std::vector<std::string> columns() const;
   int count(int truth, int predicted) const { return counts_.at<int>(truth, predicted); }
   int total(int truth) const;
+  /// Every sample added.
+  int total() const;
   /// Row-normalised rates (rows with no sample stay 0).
   cv::Mat rates() const;
   /// Recall per class (the diagonal of rates()).
   std::vector<double> perClassAccuracy() const;
-  /// Mean of perClassAccuracy() over the classes that have samples.
-  double meanClassAccuracy() const;
+  /// Mean of perClassAccuracy() over the classes that have samples, leaving out `except`
+  /// (thesis Table 14.1 has no cereals).
+  double meanClassAccuracy(const std::string& except = "") const;
+  /// The lowest accuracy of a class with samples (1 when none has any).
+  double lowestClassAccuracy() const;
 
   /// Fixed-width text table as Fig 14.1, with row counts and column sums.
   std::string table() const;

@@ -13,6 +13,10 @@ namespace kitchen_recognition
 {
 namespace model_file
 {
+/// `path` opened for cv::FileStorage::READ or WRITE. Throws ModelError "<path> is missing
+/// or unreadable", "cannot read <path>: ..." or "cannot write <path>..." (checked before
+/// OpenCV opens it: OpenCV would log a line of its own on stderr for a missing file).
+cv::FileStorage open(const std::string& path, int mode);
 /// Throws ModelError "<where>: unknown key '<k>' (known: ...)" for the first key of `map`
 /// not in `known`, or "<where>: expected a map" when `map` is not one.
 void checkKeys(const cv::FileNode& map, std::initializer_list<const char*> known, const std::string& where);

@@ -2,8 +2,9 @@
 // everything the descriptors need (points, colours, normals, up, viewpoint).
 #pragma once
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
+#include "kitchen_recognition/enum_names.h"
+
+#include <kitchen_perception/types.h>
 
 #include <opencv2/core.hpp>
 
@@ -14,17 +15,12 @@
 
 namespace kitchen_recognition
 {
-using PointT = pcl::PointXYZRGB;
-using Cloud = pcl::PointCloud<PointT>;
-
-/// Input the recogniser cannot process: empty or all-NaN object, indices
-/// outside the cloud, an unorganized cloud, a zero up vector. The message says
-/// which in one line.
-class InputError : public std::invalid_argument
-{
-public:
-  using std::invalid_argument::invalid_argument;
-};
+// The recogniser reads kitchen_perception's clouds. Its InputError (input the
+// recogniser cannot process: empty or all-NaN object, indices outside the cloud,
+// an unorganized cloud, a zero up vector; one line saying which) is perception's.
+using kitchen_perception::Cloud;
+using kitchen_perception::InputError;
+using kitchen_perception::PointT;
 
 /// A model directory or file that is missing, unreadable, of the wrong kind
 /// or inconsistent with the features it is used with.
@@ -42,7 +38,14 @@ enum class Shape
   kCylinder = 2,
 };
 
-const char* shapeName(Shape shape);
+/// How shapes are named in model files and reports.
+inline constexpr EnumNames<Shape, 3> kShapeNames = {
+  { { Shape::kUnknown, "unknown" }, { Shape::kBox, "box" }, { Shape::kCylinder, "cylinder" } }
+};
+inline const char* shapeName(Shape shape)
+{
+  return nameOf(shape, kShapeNames);
+}
 /// "box" or "cylinder" (also "cube", the thesis's word) -> Shape; kUnknown otherwise.
 Shape shapeFromName(const std::string& name);
 

@@ -114,6 +114,14 @@ private:
   /// Groups of labels (indices into labels()) that share a colour model: per
   /// shape (hard gating) or "all" (soft gating).
   std::vector<std::pair<std::string, std::vector<std::size_t>>> colourGroups() const;
+  std::vector<std::string> labelsOf(const std::vector<std::size_t>& members) const;
+  // The steps of load(); each throws ModelError naming the file and the key.
+  void readManifest(const cv::FileNode& root, const std::string& manifest);
+  /// Reads the colour classifier's type and options and returns its metric's name.
+  std::string readColourClassifier(const cv::FileNode& colour, const std::string& where);
+  void readLabels(const cv::FileNode& root, const std::string& manifest);
+  /// The shape and colour classifiers of `dir`, checked against the manifest.
+  void loadClassifiers(const std::string& dir, const std::string& manifest);
 
   std::string method_;
   bool soft_gating_ = false;

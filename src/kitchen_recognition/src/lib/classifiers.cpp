@@ -4,7 +4,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -141,37 +140,14 @@ void Classifier::save(const std::string& path) const
 {
   if (!trained())
     throw ModelError("cannot save an untrained " + type() + " classifier to " + path);
-  cv::FileStorage fs;
-  try
-  {
-    fs.open(path, cv::FileStorage::WRITE);
-  }
-  catch (const cv::Exception& e)
-  {
-    throw ModelError("cannot write " + path + ": " + e.what());
-  }
-  if (!fs.isOpened())
-    throw ModelError("cannot write " + path);
+  cv::FileStorage fs = model_file::open(path, cv::FileStorage::WRITE);
   fs << "classifier" << type() << "dimension" << dimension_ << "classes" << classes_;
   writeModel(fs);
 }
 
 std::unique_ptr<Classifier> Classifier::load(const std::string& path)
 {
-  // Checked first: OpenCV would log a line of its own on stderr for a missing file.
-  if (!std::filesystem::is_regular_file(path))
-    throw ModelError("classifier file " + path + " is missing or unreadable");
-  cv::FileStorage fs;
-  try
-  {
-    fs.open(path, cv::FileStorage::READ);
-  }
-  catch (const cv::Exception& e)
-  {
-    throw ModelError("cannot read classifier " + path + ": " + e.what());
-  }
-  if (!fs.isOpened())
-    throw ModelError("classifier file " + path + " is missing or unreadable");
+  const cv::FileStorage fs = model_file::open(path, cv::FileStorage::READ);
   const cv::FileNode root = fs.root();
   const std::string kind = model_file::readString(root, "classifier", path);
   std::unique_ptr<Classifier> classifier;
@@ -359,29 +335,9 @@ void SvmClassifier::readModel(const cv::FileNode& node, const std::string& where
 
 // ------------------------------------------------------- HistogramComparison
 
-const char* metricName(HistogramMetric metric)
-{
-  switch (metric)
-  {
-    case HistogramMetric::kCorrelation:
-      return "correlation";
-    case HistogramMetric::kChiSquare:
-      return "chi_square";
-    case HistogramMetric::kIntersection:
-      return "intersection";
-    default:
-      return "bhattacharyya";
-  }
-}
-
 HistogramMetric metricFromName(const std::string& name)
 {
-  for (auto m : { HistogramMetric::kCorrelation, HistogramMetric::kChiSquare, HistogramMetric::kIntersection,
-                  HistogramMetric::kBhattacharyya })
-    if (name == metricName(m))
-      return m;
-  throw std::invalid_argument("unknown histogram metric '" + name +
-                              "' (known: correlation, chi_square, intersection, bhattacharyya)");
+  return requireValueNamed<std::invalid_argument>(name, kMetricNames, "histogram metric");
 }
 
 double HistogramComparison::similarity(const cv::Mat& a, const cv::Mat& b) const

@@ -46,6 +46,11 @@ int ConfusionMatrix::total(int truth) const
   return int(cv::sum(counts_.row(truth))[0]);
 }
 
+int ConfusionMatrix::total() const
+{
+  return int(cv::sum(counts_)[0]);
+}
+
 cv::Mat ConfusionMatrix::rates() const
 {
   cv::Mat rates;
@@ -65,18 +70,28 @@ std::vector<double> ConfusionMatrix::perClassAccuracy() const
   return accuracy;
 }
 
-double ConfusionMatrix::meanClassAccuracy() const
+double ConfusionMatrix::meanClassAccuracy(const std::string& except) const
 {
   const std::vector<double> accuracy = perClassAccuracy();
   double sum = 0;
   int n = 0;
   for (std::size_t c = 0; c < classes_.size(); ++c)
-    if (total(int(c)) > 0)
+    if (total(int(c)) > 0 && classes_[c] != except)
     {
       sum += accuracy[c];
       ++n;
     }
   return n ? sum / n : 0.0;
+}
+
+double ConfusionMatrix::lowestClassAccuracy() const
+{
+  const std::vector<double> accuracy = perClassAccuracy();
+  double lowest = 1.0;
+  for (std::size_t c = 0; c < classes_.size(); ++c)
+    if (total(int(c)) > 0)
+      lowest = std::min(lowest, accuracy[c]);
+  return lowest;
 }
 
 std::string ConfusionMatrix::table() const

@@ -1,4 +1,5 @@
 #include "kitchen_recognition/features.h"
+#include "kitchen_recognition/enum_names.h"
 #include "kitchen_recognition/model_file.h"
 
 #include <opencv2/imgproc.hpp>
@@ -15,32 +16,14 @@ int binOf(double value, double range, int bins)
   return std::clamp(int(value / range * bins), 0, bins - 1);
 }
 
-const char* scalingName(Scaling scaling)
-{
-  switch (scaling)
-  {
-    case Scaling::kNormalise:
-      return "normalise";
-    case Scaling::kEqualise:
-      return "equalise";
-    case Scaling::kHellinger:
-      return "hellinger";
-    default:
-      return "none";
-  }
-}
+const EnumNames<Scaling, 4> kScalingNames = { { { Scaling::kNone, "none" },
+                                                 { Scaling::kNormalise, "normalise" },
+                                                 { Scaling::kEqualise, "equalise" },
+                                                 { Scaling::kHellinger, "hellinger" } } };
 
 Scaling scalingFromName(const std::string& name)
 {
-  if (name == "normalise")
-    return Scaling::kNormalise;
-  if (name == "equalise")
-    return Scaling::kEqualise;
-  if (name == "hellinger")
-    return Scaling::kHellinger;
-  if (name == "none")
-    return Scaling::kNone;
-  throw ModelError("unknown descriptor scaling '" + name + "' (known: none, normalise, equalise, hellinger)");
+  return requireValueNamed<ModelError>(name, kScalingNames, "descriptor scaling");
 }
 
 int readPositive(const cv::FileNode& node, const std::string& key)
@@ -86,7 +69,7 @@ cv::Mat FeatureExtraction::compute(const ObjectView& view) const
 
 void FeatureExtraction::write(cv::FileStorage& fs) const
 {
-  fs << "{" << "type" << type() << "scaling" << scalingName(scaling_) << "factor" << factor_;
+  fs << "{" << "type" << type() << "scaling" << nameOf(scaling_, kScalingNames) << "factor" << factor_;
   writeParameters(fs);
   fs << "}";
 }

@@ -2,11 +2,31 @@
 #include "kitchen_recognition/object_view.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace kitchen_recognition
 {
 namespace model_file
 {
+cv::FileStorage open(const std::string& path, int mode)
+{
+  const bool reading = mode == cv::FileStorage::READ;
+  if (reading && !std::filesystem::is_regular_file(path))
+    throw ModelError(path + " is missing or unreadable");
+  cv::FileStorage fs;
+  try
+  {
+    fs.open(path, mode);
+  }
+  catch (const cv::Exception& e)
+  {
+    throw ModelError((reading ? "cannot read " : "cannot write ") + path + ": " + e.what());
+  }
+  if (!fs.isOpened())
+    throw ModelError(reading ? path + " is missing or unreadable" : "cannot write " + path);
+  return fs;
+}
+
 void checkKeys(const cv::FileNode& map, std::initializer_list<const char*> known, const std::string& where)
 {
   if (!map.isMap())

@@ -8,26 +8,11 @@
 
 namespace kitchen_recognition
 {
-const char* shapeName(Shape shape)
-{
-  switch (shape)
-  {
-    case Shape::kBox:
-      return "box";
-    case Shape::kCylinder:
-      return "cylinder";
-    default:
-      return "unknown";
-  }
-}
-
 Shape shapeFromName(const std::string& name)
 {
-  if (name == "box" || name == "cube")
+  if (name == "cube")  // the thesis's word
     return Shape::kBox;
-  if (name == "cylinder")
-    return Shape::kCylinder;
-  return Shape::kUnknown;
+  return valueNamed(name, kShapeNames).value_or(Shape::kUnknown);
 }
 
 namespace

@@ -25,6 +25,17 @@ std::string classifierFile(const std::string& group)
   return "colour_" + group + ".yaml";
 }
 
+/// Throws ModelError unless the classifier loaded from `file` has `classes` and `dimension` features.
+void requireMatch(const Classifier& c, const std::vector<std::string>& classes, int dimension, const std::string& file,
+                  const std::string& manifest)
+{
+  if (c.classes() != classes || c.dimension() != dimension)
+    throw ModelError(file + " does not match " + manifest + ": it has " + std::to_string(c.classes().size()) +
+                     " classes of " + std::to_string(c.dimension()) + " features, the recogniser expects " +
+                     std::to_string(classes.size()) + " of " + std::to_string(dimension) +
+                     " (models of different trainings mixed?)");
+}
+
 std::unique_ptr<Classifier> makeClassifier(const std::string& kind, HistogramMetric metric, bool class_means)
 {
   if (kind == "svm")
@@ -129,9 +140,7 @@ void Recogniser::train(const std::vector<LabelledView>& objects)
   {
     if (members.size() < 2)
       continue;
-    std::vector<std::string> group_labels;
-    for (std::size_t l : members)
-      group_labels.push_back(labels_[l]);
+    const std::vector<std::string> group_labels = labelsOf(members);
     cv::Mat samples;
     std::vector<int> labels;
     for (std::size_t i = 0; i < objects.size(); ++i)
@@ -242,9 +251,7 @@ void Recogniser::save(const std::string& dir) const
   if (error)
     throw ModelError("cannot create model directory " + dir + ": " + error.message());
   const std::string manifest = dir + "/" + kManifest;
-  cv::FileStorage fs(manifest, cv::FileStorage::WRITE);
-  if (!fs.isOpened())
-    throw ModelError("cannot write " + manifest);
+  cv::FileStorage fs = model_file::open(manifest, cv::FileStorage::WRITE);
   std::vector<std::string> shapes;
   for (Shape s : label_shapes_)
     shapes.push_back(shapeName(s));
@@ -270,83 +277,88 @@ Recogniser Recogniser::load(const std::string& dir)
   const std::string manifest = dir + "/" + kManifest;
   if (!std::filesystem::is_regular_file(manifest))
     throw ModelError("no recogniser model in " + dir + " (" + kManifest + " is missing)");
-  cv::FileStorage fs;
-  try
-  {
-    fs.open(manifest, cv::FileStorage::READ);
-  }
-  catch (const cv::Exception& e)
-  {
-    throw ModelError("cannot read " + manifest + ": " + e.what());
-  }
-  if (!fs.isOpened() || std::string(fs["format"]) != kFormat)
+  const cv::FileStorage fs = model_file::open(manifest, cv::FileStorage::READ);
+  if (std::string(fs["format"]) != kFormat)
     throw ModelError(manifest + " is not a " + kFormat + " file");
+  Recogniser r;
+  r.readManifest(fs.root(), manifest);
+  r.loadClassifiers(dir, manifest);
+  return r;
+}
 
-  const cv::FileNode root = fs.root();
+void Recogniser::readManifest(const cv::FileNode& root, const std::string& manifest)
+{
   model_file::checkKeys(root, { "format", "method", "soft_gating", "unknown_threshold", "min_points",
                                 "min_grid_neighbours", "neighbour_radius", "labels", "shapes", "colour_classifier",
                                 "shape_features", "colour_features" }, manifest);
-  Recogniser r;
-  r.method_ = model_file::readString(root, "method", manifest);
-  r.soft_gating_ = model_file::readInt(root, "soft_gating", manifest) != 0;
-  r.unknown_threshold_ = float(model_file::readReal(root, "unknown_threshold", manifest));
-  r.view_params_.min_points = model_file::readInt(root, "min_points", manifest);
-  r.view_params_.min_grid_neighbours = model_file::readInt(root, "min_grid_neighbours", manifest);
-  r.view_params_.neighbour_radius = model_file::readReal(root, "neighbour_radius", manifest);
-  const cv::FileNode colour = fs["colour_classifier"];
-  const std::string colour_where = manifest + ": colour_classifier";
-  model_file::checkKeys(colour, { "type", "metric", "class_means" }, colour_where);
-  r.colour_classifier_ = model_file::readString(colour, "type", colour_where);
-  r.colour_class_means_ = model_file::readInt(colour, "class_means", colour_where) != 0;
-  if (r.colour_classifier_ != "svm" && r.colour_classifier_ != "hcomp")
-    throw ModelError(manifest + ": colour_classifier type must be svm or hcomp");
-  const std::string metric = model_file::readString(colour, "metric", colour_where);
-  r.labels_ = model_file::readNames(root, "labels", manifest);
-  const std::vector<std::string> shapes = model_file::readNames(root, "shapes", manifest);
-  if (r.labels_.size() < 2 || shapes.size() != r.labels_.size())
-    throw ModelError(manifest + ": needs two or more labels, each with a shape");
-  for (std::size_t i = 0; i < shapes.size(); ++i)
-  {
-    r.label_shapes_.push_back(shapeFromName(shapes[i]));
-    if (r.label_shapes_.back() == Shape::kUnknown && (r.labels_[i] != kBackgroundLabel || !r.soft_gating_))
-      throw ModelError(manifest + ": unknown shape '" + shapes[i] + "' (known: box, cylinder)");
-  }
+  method_ = model_file::readString(root, "method", manifest);
+  soft_gating_ = model_file::readInt(root, "soft_gating", manifest) != 0;
+  unknown_threshold_ = float(model_file::readReal(root, "unknown_threshold", manifest));
+  view_params_.min_points = model_file::readInt(root, "min_points", manifest);
+  view_params_.min_grid_neighbours = model_file::readInt(root, "min_grid_neighbours", manifest);
+  view_params_.neighbour_radius = model_file::readReal(root, "neighbour_radius", manifest);
+  const std::string metric = readColourClassifier(root["colour_classifier"], manifest + ": colour_classifier");
+  readLabels(root, manifest);
   try
   {
-    r.colour_metric_ = metricFromName(metric);
-    r.shape_features_ = FeatureSet::read(fs["shape_features"]);
-    r.colour_features_ = FeatureSet::read(fs["colour_features"]);
+    colour_metric_ = metricFromName(metric);
+    shape_features_ = FeatureSet::read(root["shape_features"]);
+    colour_features_ = FeatureSet::read(root["colour_features"]);
   }
   catch (const std::exception& e)  // ModelError, or invalid_argument for the metric
   {
     throw ModelError(manifest + ": " + e.what());
   }
+}
 
-  auto expect = [&](const Classifier& c, const std::vector<std::string>& classes, int dimension,
-                    const std::string& file) {
-    if (c.classes() != classes || c.dimension() != dimension)
-      throw ModelError(file + " does not match " + manifest + ": it has " + std::to_string(c.classes().size()) +
-                       " classes of " + std::to_string(c.dimension()) + " features, the recogniser expects " +
-                       std::to_string(classes.size()) + " of " + std::to_string(dimension) +
-                       " (models of different trainings mixed?)");
-  };
+std::string Recogniser::readColourClassifier(const cv::FileNode& colour, const std::string& where)
+{
+  model_file::checkKeys(colour, { "type", "metric", "class_means" }, where);
+  colour_classifier_ = model_file::readString(colour, "type", where);
+  colour_class_means_ = model_file::readInt(colour, "class_means", where) != 0;
+  if (colour_classifier_ != "svm" && colour_classifier_ != "hcomp")
+    throw ModelError(where + ": type must be svm or hcomp");
+  return model_file::readString(colour, "metric", where);
+}
+
+void Recogniser::readLabels(const cv::FileNode& root, const std::string& manifest)
+{
+  labels_ = model_file::readNames(root, "labels", manifest);
+  const std::vector<std::string> shapes = model_file::readNames(root, "shapes", manifest);
+  if (labels_.size() < 2 || shapes.size() != labels_.size())
+    throw ModelError(manifest + ": needs two or more labels, each with a shape");
+  label_shapes_.clear();
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+  {
+    label_shapes_.push_back(shapeFromName(shapes[i]));
+    if (label_shapes_.back() == Shape::kUnknown && (labels_[i] != kBackgroundLabel || !soft_gating_))
+      throw ModelError(manifest + ": unknown shape '" + shapes[i] + "' (known: box, cylinder)");
+  }
+}
+
+void Recogniser::loadClassifiers(const std::string& dir, const std::string& manifest)
+{
   const std::string shape_file = dir + "/shape.yaml";
-  r.shape_classifier_ = Classifier::load(shape_file);
-  expect(*r.shape_classifier_, { shapeName(kShapes[0]), shapeName(kShapes[1]) }, r.shape_features_.size(),
-         shape_file);
-  for (const auto& [group, members] : r.colourGroups())
+  shape_classifier_ = Classifier::load(shape_file);
+  requireMatch(*shape_classifier_, { shapeName(kShapes[0]), shapeName(kShapes[1]) }, shape_features_.size(),
+               shape_file, manifest);
+  for (const auto& [group, members] : colourGroups())
   {
     if (members.size() < 2)
       continue;
-    std::vector<std::string> group_labels;
-    for (std::size_t l : members)
-      group_labels.push_back(r.labels_[l]);
     const std::string file = dir + "/" + classifierFile(group);
     auto classifier = Classifier::load(file);
-    expect(*classifier, group_labels, r.colour_features_.size(), file);
-    r.colour_classifiers_[group] = std::move(classifier);
+    requireMatch(*classifier, labelsOf(members), colour_features_.size(), file, manifest);
+    colour_classifiers_[group] = std::move(classifier);
   }
-  return r;
+}
+
+std::vector<std::string> Recogniser::labelsOf(const std::vector<std::size_t>& members) const
+{
+  std::vector<std::string> names;
+  for (std::size_t l : members)
+    names.push_back(labels_[l]);
+  return names;
 }
 
 }  // namespace kitchen_recognition
