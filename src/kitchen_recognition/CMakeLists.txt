@@ -1,11 +1,11 @@
 cmake_minimum_required(VERSION 3.10)
 project(kitchen_recognition)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
@@ -22,6 +22,8 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   roslib
   sensor_msgs
+  tf2
+  tf2_eigen
   tf2_msgs
   tf2_ros
 )
@@ -56,10 +58,15 @@ add_library(${PROJECT_NAME}
 )
 target_link_libraries(${PROJECT_NAME} ${kitchen_perception_LIBRARY} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
-# Command-line tools (no ROS master needed). The bag reader runs
-# kitchen_perception's segmentation on kitchen_sim bags (rosbag API, no roscore).
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_common.cpp src/tools/bag_segments.cpp)
-target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
+# Command-line tools (no ROS master needed), with kitchen_perception's option parser and
+# JSON writer. The bag reader runs kitchen_perception's segmentation on kitchen_sim bags
+# (rosbag API, no roscore).
+add_library(${PROJECT_NAME}_tools STATIC
+  src/tools/bag_segments.cpp
+  src/tools/recognition_tally.cpp
+  src/tools/tool_common.cpp
+)
+target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${kitchen_perception_TOOLS_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
 foreach(tool train_recogniser evaluate_recognition bench_recognition)
   add_executable(${tool} src/tools/${tool}.cpp)
@@ -73,16 +80,15 @@ add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTE
 
 catkin_install_python(PROGRAMS scripts/make_recognition_dataset DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/record_recognition_bags DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS bench_recognition evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-)
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS bench_recognition evaluate_recognition train_recogniser
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # The library on synthetic ray-cast objects (no ROS).
   catkin_add_gtest(test_${PROJECT_NAME}
     test/test_features.cpp
     test/test_classifiers.cpp
@@ -91,9 +97,10 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} GTest::gtest_main)
 
-  # The bag tools on the committed test_bags/static_3cam.bag (~30 s of CPU, ICP frames dominate).
+  # The bag tools' steps, and the tools on the committed test_bags/static_3cam.bag (~30 s of
+  # CPU, ICP frames dominate).
   catkin_add_gtest(test_bag_tools test/test_bag_tools.cpp TIMEOUT 600)
-  target_link_libraries(test_bag_tools ${OpenCV_LIBRARIES} GTest::gtest_main)
+  target_link_libraries(test_bag_tools ${PROJECT_NAME}_tools GTest::gtest_main)
   add_dependencies(test_bag_tools evaluate_recognition train_recogniser)
   target_compile_definitions(test_bag_tools PRIVATE
     KITCHEN_WORKSPACE_DIR="${PROJECT_SOURCE_DIR}/../.."

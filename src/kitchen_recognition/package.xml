@@ -32,6 +32,8 @@
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
 

@@ -1,78 +1,126 @@
 #include "bag_segments.h"
+#include "tool_common.h"
 
-#include <kitchen_msgs/ObjectArray.h>
+#include <kitchen_perception/pcd_file.h>
 #include <kitchen_rgbd/image_codec.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <ros/package.h>
-#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
-#include <tf2_msgs/TFMessage.h>
+#include <tf2/exceptions.h>
+#include <tf2_eigen/tf2_eigen.h>
 
-#include <kitchen_perception/pcd_file.h>
-
-#include <ctime>
 #include <iostream>
-#include <memory>
+#include <map>
 #include <stdexcept>
 
 namespace kitchen_recognition
 {
 namespace tools
 {
-namespace
-{
 namespace kp = kitchen_perception;
 
-Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t)
+BagSegmentsOptions bagSegmentsOptions(const kp::tools::Args& args, float default_min_fraction)
 {
-  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-  e.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  e.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
-  return e;
+  BagSegmentsOptions options;
+  options.perception_params = args.get("perception-params", "");
+  options.reference_dir = args.get("reference-dir", "");
+  options.labelling.min_fraction = float(args.number("min-fraction", default_min_fraction));
+  return options;
 }
 
-Eigen::Isometry3f toEigen(const geometry_msgs::Pose& p)
+std::string cameraOf(const std::string& topic)
 {
-  Eigen::Isometry3f e = Eigen::Isometry3f::Identity();
-  e.translation() = Eigen::Vector3f(float(p.position.x), float(p.position.y), float(p.position.z));
-  e.linear() = Eigen::Quaternionf(float(p.orientation.w), float(p.orientation.x), float(p.orientation.y),
-                                  float(p.orientation.z))
-                   .normalized()
-                   .toRotationMatrix();
-  return e;
+  const std::size_t start = topic.find_first_not_of('/');
+  const std::size_t end = topic.find("/sd/", start);
+  return start == std::string::npos || end == std::string::npos ? "" : topic.substr(start, end - start);
 }
 
-/// The static transforms of a bag: parent <- child per child frame.
-class StaticTree
+Intrinsics intrinsicsOf(const sensor_msgs::CameraInfo& info)
 {
-public:
-  void add(const tf2_msgs::TFMessage& msg)
-  {
-    for (const auto& t : msg.transforms)
-      parents_[t.child_frame_id] = { t.header.frame_id, toEigen(t.transform) };
-  }
-  /// root <- frame. Throws std::runtime_error when `frame` does not lead to `root`.
-  Eigen::Isometry3d lookup(const std::string& root, const std::string& frame) const
-  {
-    Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-    std::string f = frame;
-    for (int depth = 0; f != root; ++depth)
-    {
-      const auto it = parents_.find(f);
-      if (it == parents_.end() || depth > 32)
-        throw std::runtime_error("no static transform " + root + " -> " + frame);
-      result = it->second.second * result;
-      f = it->second.first;
-    }
-    return result;
-  }
+  Intrinsics k;
+  k.fx = info.K[0];
+  k.fy = info.K[4];
+  k.cx = info.K[2];
+  k.cy = info.K[5];
+  return k;
+}
 
-private:
-  std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> parents_;
-};
+std::vector<GroundTruthBox> groundTruthBoxes(const kitchen_msgs::ObjectArray& objects, const std::string& world_frame,
+                                             const std::string& where)
+{
+  if (objects.header.frame_id != world_frame)
+    throw std::runtime_error(where + ": ground truth in " + objects.header.frame_id + ", not " + world_frame);
+  std::vector<GroundTruthBox> boxes;
+  for (const auto& o : objects.objects)
+  {
+    Eigen::Isometry3d world_from_box;
+    tf2::fromMsg(o.pose, world_from_box);
+    boxes.push_back({ o.label, Shape(o.shape), world_from_box.cast<float>(),
+                      Eigen::Vector3d(o.dimensions.x, o.dimensions.y, o.dimensions.z).cast<float>() });
+  }
+  return boxes;
+}
 
-/// One camera's segmentation state across frames (ICP on the first frames).
+std::unique_ptr<tf2::BufferCore> staticTransforms(const std::vector<tf2_msgs::TFMessage>& messages)
+{
+  auto transforms = std::make_unique<tf2::BufferCore>();
+  for (const auto& message : messages)
+    for (const auto& t : message.transforms)
+      transforms->setTransform(t, "bag", true);
+  return transforms;
+}
+
+Eigen::Isometry3d staticTransform(const tf2::BufferCore& transforms, const std::string& target,
+                                  const std::string& source)
+{
+  try
+  {
+    return tf2::transformToEigen(transforms.lookupTransform(target, source, ros::Time(0)));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    throw std::runtime_error("no static transform " + target + " -> " + source + ": " + e.what());
+  }
+}
+
+std::unique_ptr<kp::Pipeline> cameraPipeline(const kp::PipelineParams& params, const BagSegmentsOptions& options,
+                                             const tf2::BufferCore& transforms, const std::string& camera,
+                                             const std::string& optical_frame)
+{
+  auto pipeline = std::make_unique<kp::Pipeline>(params);
+  const std::string& world = options.world_frame;
+  if (options.reference_dir == "true")
+    pipeline->registrar().setInitialTransform((staticTransform(transforms, world, camera + "_true_link") *
+                                               staticTransform(transforms, camera + "_link", optical_frame))
+                                                  .cast<float>());
+  else
+    pipeline->registrar().setInitialTransform(staticTransform(transforms, world, optical_frame).cast<float>());
+  if (options.reference_dir != "none" && options.reference_dir != "true")
+    pipeline->registrar().setGroundTruth(*kp::loadPcd(options.reference_dir + "/" + camera + ".pcd"));
+  return pipeline;
+}
+
+namespace
+{
+bool endsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// The options with their defaults filled in: the package's perception parameters and
+/// kitchen_bringup's reference clouds.
+BagSegmentsOptions withDefaults(BagSegmentsOptions options)
+{
+  if (options.perception_params.empty())
+    options.perception_params = ros::package::getPath("kitchen_perception") + "/config/default.yaml";
+  if (options.reference_dir.empty())
+    options.reference_dir = ros::package::getPath("kitchen_bringup") + "/config/ground_truth";
+  return options;
+}
+
+/// One camera's segmentation state across frames (ICP on the first frames) and the
+/// messages of its current frame.
 struct CameraState
 {
   std::unique_ptr<kp::Pipeline> pipeline;
@@ -81,168 +129,69 @@ struct CameraState
   sensor_msgs::CompressedImage::ConstPtr depth, colour;
 };
 
-std::string cameraOf(const std::string& topic)
+/// Replays one bag. Every message of one frame shares its stamp; a frame is complete
+/// when the stamp changes or the bag ends.
+class BagReplay
 {
-  // "/cam1/sd/image_depth/compressed" -> "cam1"
-  const std::size_t start = topic.find_first_not_of('/');
-  const std::size_t end = topic.find("/sd/", start);
-  return end == std::string::npos ? "" : topic.substr(start, end - start);
-}
-
-bool endsWith(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-}  // namespace
-
-double cpuMs()
-{
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
-}
-
-void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& options,
-                        const std::function<void(const CameraFrame&)>& visit)
-{
-  kp::PipelineParams params;
-  params.load(options.perception_params.empty() ?
-                  ros::package::getPath("kitchen_perception") + "/config/default.yaml" :
-                  options.perception_params);
-  std::string reference_dir = options.reference_dir;
-  if (reference_dir.empty())
-    reference_dir = ros::package::getPath("kitchen_bringup") + "/config/ground_truth";
-
-  rosbag::Bag bag;
-  try
+public:
+  BagReplay(const std::string& path, const BagSegmentsOptions& options,
+            const std::function<void(const CameraFrame&)>& visit)
+    : path_(path), options_(withDefaults(options)), visit_(visit)
   {
-    bag.open(bag_path, rosbag::bagmode::Read);
-  }
-  catch (const rosbag::BagException& e)
-  {
-    throw std::runtime_error(bag_path + ": " + e.what());
-  }
-  StaticTree tree;
-  {
-    rosbag::View statics(bag, rosbag::TopicQuery(std::vector<std::string>{ "/tf_static" }));
-    for (const rosbag::MessageInstance& m : statics)
-      if (auto msg = m.instantiate<tf2_msgs::TFMessage>())
-        tree.add(*msg);
-  }
-
-  std::map<std::string, CameraState> cameras;
-  std::vector<GroundTruthBox> boxes;
-  ros::Time first, current;
-  // Every message of one frame shares its stamp; a frame is complete when the
-  // stamp changes or the bag ends.
-  auto process = [&]() {
-    for (auto& [name, state] : cameras)
+    params_.load(options_.perception_params);
+    try
     {
-      if (!state.info || !state.depth || !state.colour)
-        continue;
-      CameraFrame frame;
-      frame.bag = bag_path;
-      frame.camera = name;
-      frame.time = (current - first).toSec();
-      frame.frame = state.frames;
-      double start = cpuMs();
-      const kitchen_rgbd::DecodedImage depth = kitchen_rgbd::decodeCompressed(state.depth->data, state.depth->format);
-      const kitchen_rgbd::DecodedImage colour =
-          kitchen_rgbd::decodeCompressed(state.colour->data, state.colour->format);
-      Intrinsics k;
-      k.fx = state.info->K[0];
-      k.fy = state.info->K[4];
-      k.cx = state.info->K[2];
-      k.cy = state.info->K[5];
-      const Cloud::Ptr camera_cloud = cloudFromRgbd(depth.image, colour.image, k);
-      frame.decode_cpu_ms = cpuMs() - start;
-
-      if (!state.pipeline)
-      {
-        state.pipeline = std::make_unique<kp::Pipeline>(params);
-        const std::string& optical = state.depth->header.frame_id;
-        if (options.reference_dir == "true")
-          state.pipeline->registrar().setInitialTransform(
-              (tree.lookup(options.world_frame, name + "_true_link") * tree.lookup(name + "_link", optical))
-                  .cast<float>());
-        else
-          state.pipeline->registrar().setInitialTransform(tree.lookup(options.world_frame, optical).cast<float>());
-        if (options.reference_dir != "none" && options.reference_dir != "true")
-        {
-          const std::string path = reference_dir + "/" + name + ".pcd";
-          state.pipeline->registrar().setGroundTruth(*kp::loadPcd(path));
-        }
-      }
-      frame.icp_frame = state.pipeline->registrar().refining();
-      start = cpuMs();
-      kp::PipelineResult result;
-      try
-      {
-        result = state.pipeline->run(camera_cloud);
-      }
-      catch (const kp::InputError& e)
-      {
-        // As the nodelets: a frame the segmentation cannot process is dropped.
-        std::cerr << bag_path << " " << name << " at " << frame.time << " s: frame dropped: " << e.what() << "\n";
-        ++state.frames;
-        state.depth.reset();
-        state.colour.reset();
-        continue;
-      }
-      frame.segmentation_cpu_ms = cpuMs() - start;
-      frame.cloud = result.clouds.cut;
-      frame.viewpoint = result.world_from_camera.translation();
-      for (const auto& b : boxes)
-        frame.ground_truth_labels.push_back(b.label);
-      for (auto& object : result.objects)
-      {
-        Segment s;
-        s.truth = labelSegment(*frame.cloud, object.indices, boxes, options.labelling);
-        s.indices = std::move(object.indices);
-        frame.segments.push_back(std::move(s));
-      }
-      ++state.frames;
-      visit(frame);
-      state.depth.reset();
-      state.colour.reset();
+      bag_.open(path, rosbag::bagmode::Read);
     }
-  };
+    catch (const rosbag::BagException& e)
+    {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    std::vector<tf2_msgs::TFMessage> statics;
+    for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery("/tf_static")))
+      if (auto msg = m.instantiate<tf2_msgs::TFMessage>())
+        statics.push_back(*msg);
+    transforms_ = staticTransforms(statics);
+  }
 
-  rosbag::View view(bag);
-  bool started = false;
-  for (const rosbag::MessageInstance& m : view)
+  void run()
+  {
+    bool started = false;
+    for (const rosbag::MessageInstance& m : rosbag::View(bag_))
+    {
+      if (m.getTopic() == "/tf_static" || m.getTopic() == "/tf")
+        continue;
+      if (!started)
+        first_ = current_ = m.getTime();
+      started = true;
+      if (m.getTime() != current_)
+      {
+        processFrame();
+        current_ = m.getTime();
+      }
+      route(m);
+    }
+    if (started)
+      processFrame();
+    if (cameras_.empty())
+      throw std::runtime_error(path_ + ": no /camN/sd/ images");
+  }
+
+private:
+  /// Keeps a message for the frame being collected.
+  void route(const rosbag::MessageInstance& m)
   {
     const std::string& topic = m.getTopic();
-    if (topic == "/tf_static" || topic == "/tf")
-      continue;
-    if (!started)
-    {
-      first = current = m.getTime();
-      started = true;
-    }
-    if (m.getTime() != current)
-    {
-      process();
-      current = m.getTime();
-    }
     if (topic == "/kitchen_sim/ground_truth/objects")
     {
-      const auto msg = m.instantiate<kitchen_msgs::ObjectArray>();
-      if (!msg)
-        continue;
-      if (msg->header.frame_id != options.world_frame)
-        throw std::runtime_error(bag_path + ": ground truth in " + msg->header.frame_id + ", not " +
-                                 options.world_frame);
-      boxes.clear();
-      for (const auto& o : msg->objects)
-        boxes.push_back({ o.label, Shape(o.shape), toEigen(o.pose),
-                          Eigen::Vector3f(float(o.dimensions.x), float(o.dimensions.y), float(o.dimensions.z)) });
-      continue;
+      if (const auto msg = m.instantiate<kitchen_msgs::ObjectArray>())
+        boxes_ = groundTruthBoxes(*msg, options_.world_frame, path_);
+      return;
     }
     const std::string camera = cameraOf(topic);
     if (camera.empty())
-      continue;
-    CameraState& state = cameras[camera];
+      return;
+    CameraState& state = cameras_[camera];
     if (endsWith(topic, "/camera_info"))
       state.info = m.instantiate<sensor_msgs::CameraInfo>();
     else if (endsWith(topic, "/image_depth/compressed"))
@@ -250,10 +199,78 @@ void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& o
     else if (endsWith(topic, "/image_color_rect/compressed"))
       state.colour = m.instantiate<sensor_msgs::CompressedImage>();
   }
-  if (started)
-    process();
-  if (cameras.empty())
-    throw std::runtime_error(bag_path + ": no /camN/sd/ images");
+
+  void processFrame()
+  {
+    for (auto& [name, state] : cameras_)
+    {
+      if (!state.info || !state.depth || !state.colour)
+        continue;
+      CameraFrame frame;
+      if (segment(name, state, frame))
+        visit_(frame);
+      ++state.frames;
+      state.depth.reset();
+      state.colour.reset();
+    }
+  }
+
+  /// Decodes and segments one camera's images into `frame`; false for a frame the
+  /// segmentation drops, as the nodelets do.
+  bool segment(const std::string& name, CameraState& state, CameraFrame& frame)
+  {
+    frame.bag = path_;
+    frame.camera = name;
+    frame.time = (current_ - first_).toSec();
+    frame.frame = state.frames;
+    double start = cpuMs();
+    const kitchen_rgbd::DecodedImage depth = kitchen_rgbd::decodeCompressed(state.depth->data, state.depth->format);
+    const kitchen_rgbd::DecodedImage colour = kitchen_rgbd::decodeCompressed(state.colour->data, state.colour->format);
+    const Cloud::Ptr camera_cloud = cloudFromRgbd(depth.image, colour.image, intrinsicsOf(*state.info));
+    frame.decode_cpu_ms = cpuMs() - start;
+    if (!state.pipeline)
+      state.pipeline = cameraPipeline(params_, options_, *transforms_, name, state.depth->header.frame_id);
+    frame.icp_frame = state.pipeline->registrar().refining();
+    start = cpuMs();
+    kp::PipelineResult result;
+    try
+    {
+      result = state.pipeline->run(camera_cloud);
+    }
+    catch (const kp::InputError& e)
+    {
+      std::cerr << path_ << " " << name << " at " << frame.time << " s: frame dropped: " << e.what() << "\n";
+      return false;
+    }
+    frame.segmentation_cpu_ms = cpuMs() - start;
+    frame.cloud = result.clouds.cut;
+    frame.viewpoint = result.world_from_camera.translation();
+    for (const auto& b : boxes_)
+      frame.ground_truth_labels.push_back(b.label);
+    for (auto& object : result.objects)
+    {
+      const SegmentTruth truth = labelSegment(*frame.cloud, object.indices, boxes_, options_.labelling);
+      frame.segments.push_back({ std::move(object.indices), truth });
+    }
+    return true;
+  }
+
+  std::string path_;
+  BagSegmentsOptions options_;
+  std::function<void(const CameraFrame&)> visit_;
+  kp::PipelineParams params_;
+  rosbag::Bag bag_;
+  std::unique_ptr<tf2::BufferCore> transforms_;
+  std::map<std::string, CameraState> cameras_;
+  std::vector<GroundTruthBox> boxes_;
+  ros::Time first_, current_;
+};
+}  // namespace
+
+void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& options,
+                        const std::function<void(const CameraFrame&)>& visit)
+{
+  BagReplay(bag_path, options, visit).run();
 }
 
 }  // namespace tools

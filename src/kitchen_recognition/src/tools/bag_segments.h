@@ -7,10 +7,15 @@
 
 #include "kitchen_recognition/segment_labelling.h"
 
+#include <kitchen_msgs/ObjectArray.h>
 #include <kitchen_perception/pipeline.h>
+#include <kitchen_perception/tool_util.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <tf2/buffer_core.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <functional>
-#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,15 +60,45 @@ struct CameraFrame
   double segmentation_cpu_ms = 0;  ///< all kitchen_perception stages
 };
 
+/// The bag options of the tools' --perception-params, --reference-dir and --min-fraction.
+BagSegmentsOptions bagSegmentsOptions(const kitchen_perception::tools::Args& args, float default_min_fraction);
+
 /// Calls `visit` for every camera frame of `bag`, in time order. Throws
 /// std::runtime_error for an unreadable bag, missing transforms or reference
 /// clouds, undecodable images.
 void forEachCameraFrame(const std::string& bag, const BagSegmentsOptions& options,
                         const std::function<void(const CameraFrame&)>& visit);
 
-/// CPU time of this thread in milliseconds (the figures are one-core figures
-/// on a shared machine).
-double cpuMs();
+// The steps of forEachCameraFrame.
+
+/// "cam1" of "/cam1/sd/image_depth/compressed"; "" for a topic of no camera.
+std::string cameraOf(const std::string& topic);
+
+/// The pinhole intrinsics of a camera_info's K.
+Intrinsics intrinsicsOf(const sensor_msgs::CameraInfo& info);
+
+/// The objects of a ground-truth message as boxes. Throws std::runtime_error naming
+/// `where` when the message is not in `world_frame`.
+std::vector<GroundTruthBox> groundTruthBoxes(const kitchen_msgs::ObjectArray& objects, const std::string& world_frame,
+                                             const std::string& where);
+
+/// A transform buffer holding the static transforms of /tf_static messages.
+std::unique_ptr<tf2::BufferCore> staticTransforms(const std::vector<tf2_msgs::TFMessage>& messages);
+
+/// target <- source from static transforms. Throws std::runtime_error "no static
+/// transform <target> -> <source>: ..." when they do not connect.
+Eigen::Isometry3d staticTransform(const tf2::BufferCore& transforms, const std::string& target,
+                                  const std::string& source);
+
+/// A camera's segmentation pipeline with the registration's start: the bag's
+/// world <- `optical_frame`, or (reference_dir "true") the simulator's true pose,
+/// and the ICP reference cloud <reference_dir>/<camera>.pcd unless the bag's tf
+/// or the true pose are kept. Throws std::runtime_error or InputError.
+std::unique_ptr<kitchen_perception::Pipeline> cameraPipeline(const kitchen_perception::PipelineParams& params,
+                                                             const BagSegmentsOptions& options,
+                                                             const tf2::BufferCore& transforms,
+                                                             const std::string& camera,
+                                                             const std::string& optical_frame);
 
 }  // namespace tools
 }  // namespace kitchen_recognition

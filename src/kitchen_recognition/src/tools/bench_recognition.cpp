@@ -9,24 +9,25 @@
 #include <opencv2/core/utility.hpp>
 
 #include <iostream>
+#include <sstream>
 
 using namespace kitchen_recognition;
 
 int main(int argc, char** argv)
 {
-  const tools::Options options(argc, argv,
-                               "--dataset DIR --models MODEL_DIR --json OUT [--views N] [--repeat R]\n"
-                               "  --views N   camera views to time (default 60)\n"
-                               "  --repeat R  passes over them (default 3; the first warms the caches)",
-                               { "dataset", "models", "json", "views", "repeat" });
-  const std::size_t max_views = std::size_t(options.number("views", 60));
-  const int repeat = int(options.number("repeat", 3));
-  options.get("json");
+  const tools::Args args(argc, argv,
+                         "--dataset DIR --models MODEL_DIR --json OUT [--views N] [--repeat R]\n"
+                         "  --views N   camera views to time (default 60)\n"
+                         "  --repeat R  passes over them (default 3; the first warms the caches)",
+                         { "dataset", "models", "json", "views", "repeat" });
+  const std::size_t max_views = std::size_t(args.number("views", 60));
+  const int repeat = int(args.number("repeat", 3));
+  args.required("json");
   cv::setNumThreads(1);
   try
   {
-    const Recogniser recogniser = Recogniser::load(options.get("models"));
-    std::vector<DatasetView> views = readDataset(options.get("dataset"));
+    const Recogniser recogniser = Recogniser::load(args.required("models"));
+    std::vector<DatasetView> views = readDataset(args.required("dataset"));
     if (views.size() > max_views)
       views.resize(max_views);
     std::vector<Cloud::Ptr> clouds;
@@ -63,13 +64,14 @@ int main(int argc, char** argv)
               << "  per frame:  mean " << cv::format("%.2f", frame.mean_ms) << " ms, p95 "
               << cv::format("%.2f", frame.p95_ms) << " ms (" << cv::format("%.1f", double(object.count) / frame.count)
               << " objects per frame)\n";
-    cv::FileStorage fs(options.get("json"), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_JSON);
-    if (!fs.isOpened())
-      throw std::runtime_error("cannot write " + options.get("json"));
-    fs << "models" << options.get("models") << "method" << recogniser.method() << "views" << int(views.size())
-       << "objects" << int(object.count) << "threads" << 1 << "per_object_ms" << "{" << "mean" << object.mean_ms
-       << "p95" << object.p95_ms << "}" << "per_frame_ms" << "{" << "mean" << frame.mean_ms << "p95" << frame.p95_ms
-       << "}";
+    std::ostringstream text;
+    tools::Json json(text);
+    json.beginObject().key("models").value(args.required("models")).key("method").value(recogniser.method());
+    json.key("views").value(views.size()).key("objects").value(object.count).key("threads").value(1);
+    tools::writeTiming(json, "per_object_ms", object);
+    tools::writeTiming(json, "per_frame_ms", frame);
+    json.endObject();
+    kitchen_perception::tools::writeFile(args.required("json"), text.str() + "\n");
   }
   catch (const std::exception& e)
   {

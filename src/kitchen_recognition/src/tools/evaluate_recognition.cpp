@@ -7,6 +7,7 @@
 // stage alone on the real mOSD tabletop scenes (learn0-32 boxes, 33-44
 // cylinders).
 #include "bag_segments.h"
+#include "recognition_tally.h"
 #include "tool_common.h"
 
 #include "kitchen_recognition/dataset.h"
@@ -20,10 +21,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <set>
+#include <sstream>
 
 using namespace kitchen_recognition;
 namespace kp = kitchen_perception;
@@ -48,421 +50,266 @@ const char* const kUsage =
     "                         each scene and camera\n"
     "  --errors OUT.csv       list the misrecognised objects (view, truth, prediction, confidences)";
 
-void writeMatrix(cv::FileStorage& fs, const ConfusionMatrix& m)
-{
-  const cv::Mat rates = m.rates();
-  fs << "classes" << m.classes() << "columns" << m.columns() << "confusion" << "[";
-  for (int r = 0; r < rates.rows; ++r)
-  {
-    fs << "[:";
-    for (int c = 0; c < rates.cols; ++c)
-      fs << rates.at<double>(r, c);
-    fs << "]";
-  }
-  fs << "]" << "counts" << "[";
-  for (int r = 0; r < rates.rows; ++r)
-  {
-    fs << "[:";
-    for (int c = 0; c < rates.cols; ++c)
-      fs << m.count(r, c);
-    fs << "]";
-  }
-  fs << "]" << "per_class_accuracy" << "{";
-  const std::vector<double> accuracy = m.perClassAccuracy();
-  for (std::size_t c = 0; c < accuracy.size(); ++c)
-    if (m.total(int(c)) > 0)  // a class with no sample (not in the scene) has no accuracy
-      fs << m.classes()[c] << accuracy[c];
-  fs << "}" << "mean_class_accuracy" << m.meanClassAccuracy();
-}
-
-void printMatrix(const std::string& title, const ConfusionMatrix& m)
-{
-  std::cout << title << "\n" << m.table() << "per-class accuracy:";
-  const std::vector<double> accuracy = m.perClassAccuracy();
-  for (std::size_t c = 0; c < accuracy.size(); ++c)
-    if (m.total(int(c)) > 0)
-      std::cout << " " << m.classes()[c] << " " << cv::format("%.3f", accuracy[c]);
-  std::cout << "\nmean per-class accuracy: " << cv::format("%.4f", m.meanClassAccuracy()) << "\n";
-}
-
-cv::FileStorage openJson(const std::string& path)
-{
-  cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_JSON);
-  if (!fs.isOpened())
-    throw std::runtime_error("cannot write " + path);
-  return fs;
-}
-
 /// What --errors and --temporal ask for, set up alike for the dataset and the bag evaluation:
 /// the CSV of the misses (open, with its header row, only with --errors) and the smoothing.
 struct OptionalOutputs
 {
-  OptionalOutputs(const tools::Options& options, const std::string& csv_header) : temporal(options.has("temporal"))
+  OptionalOutputs(const tools::Args& args, const std::string& csv_header) : temporal(args.has("temporal"))
   {
-    if (options.has("errors"))
+    if (args.has("errors"))
     {
-      errors.open(options.get("errors"));
+      errors.open(args.get("errors"));
       errors << csv_header << "\n";
     }
-    smoothing.weight = float(options.number("temporal", 0.5));
+    smoothing.weight = float(args.number("temporal", 0.5));
   }
+  std::ostream* errorsOrNull() { return errors.is_open() ? &errors : nullptr; }
 
   std::ofstream errors;
   bool temporal;
   TemporalSmoothingParams smoothing;
 };
 
-int evaluateDataset(const tools::Options& options, const Recogniser& recogniser)
+/// Opens a report: the model and the method.
+void beginReport(tools::Json& json, const tools::Args& args, const Recogniser& recogniser)
 {
-  const float min_visibility = float(options.number("min-visibility", 0.5));
-  const std::vector<DatasetView> views = readDataset(options.get("dataset"));
-  ConfusionMatrix matrix(recogniser.objectLabels()), smoothed_matrix(recogniser.objectLabels());
-  ConfusionMatrix shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) });
-  OptionalOutputs outputs(options, "view,truth,predicted,label_confidence,p_box,p_cylinder,points,visibility");
+  json.beginObject().key("models").value(args.required("models")).key("method").value(recogniser.method());
+}
 
-  // Frames of one scene and camera in time order, so that smoothing sees a sequence.
+/// Closes a report and writes it to --json; with --png, draws `matrix` with `title`.
+void finishReport(tools::Json& json, const std::ostringstream& text, const tools::Args& args,
+                  const ConfusionMatrix& matrix, const std::string& title)
+{
+  json.endObject();
+  kp::tools::writeFile(args.required("json"), text.str() + "\n");
+  if (args.has("png"))
+    cv::imwrite(args.get("png"), matrix.image(title + cv::format("%.1f %%", 100 * matrix.meanClassAccuracy())));
+}
+
+void writeSmoothed(tools::Json& json, const tools::SmoothedTally& smoothed, bool with_non_objects)
+{
+  json.key("temporal").beginObject().key("weight").value(smoothed.params.weight);
+  tools::writeMatrix(json, smoothed.matrix);
+  if (with_non_objects)
+  {
+    json.key("non_objects").beginObject();
+    smoothed.non_objects.write(json);
+    json.endObject();
+  }
+  json.endObject();
+}
+
+void writeShapeStage(tools::Json& json, const ConfusionMatrix& shapes)
+{
+  json.key("shape_stage").beginObject();
+  tools::writeMatrix(json, shapes);
+  json.endObject();
+}
+
+// ------------------------------------------------------------------ --dataset
+
+/// The raw and smoothed results of the dataset's objects.
+struct DatasetEvaluation
+{
+  explicit DatasetEvaluation(const Recogniser& recogniser, const TemporalSmoothingParams& smoothing)
+    : matrix(recogniser.objectLabels())
+    , shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) })
+    , smoothed(recogniser.objectLabels(), smoothing)
+  {
+  }
+  ConfusionMatrix matrix, shapes;
+  tools::SmoothedTally smoothed;
+  std::vector<double> times;
+  std::size_t skipped = 0;
+};
+
+/// The frames of each scene and camera in time order, so that smoothing sees a sequence.
+std::map<std::pair<int, std::string>, std::vector<const DatasetView*>> sequencesOf(const std::vector<DatasetView>& views)
+{
   std::map<std::pair<int, std::string>, std::vector<const DatasetView*>> sequences;
   for (const auto& v : views)
     sequences[{ v.seed, v.camera }].push_back(&v);
-  std::vector<double> times;
-  std::size_t skipped = 0;
   for (auto& [key, frames] : sequences)
-  {
     std::sort(frames.begin(), frames.end(), [](auto* a, auto* b) { return a->time < b->time; });
-    TemporalSmoother smoother(outputs.smoothing);
+  return sequences;
+}
+
+/// Recognises and counts the objects of one view visible enough; an object too small
+/// to view is skipped (segmentation would not report it either).
+tools::FrameResults evaluateView(const Recogniser& recogniser, const DatasetView& view, float min_visibility,
+                                 DatasetEvaluation& evaluation, std::ostream* errors)
+{
+  const Cloud::Ptr cloud = loadCloud(view);
+  tools::FrameResults frame;
+  for (const auto& object : view.objects)
+  {
+    if (object.visibility < min_visibility)
+      continue;
+    const double start = tools::nowMs();
+    try
+    {
+      const ObjectView object_view(*cloud, object.indices, view.up, Eigen::Vector3f::Zero(), recogniser.viewParams());
+      const Recognition r = recogniser.recognise(object_view);
+      evaluation.times.push_back(tools::nowMs() - start);
+      frame.add({ r, object_view.centroid() }, object.label);
+      evaluation.matrix.add(object.label, r.label);
+      evaluation.shapes.add(shapeName(recogniser.shapeOf(object.label)), shapeName(likelierShape(r.shape_probabilities)));
+      if (errors && r.label != object.label)
+        *errors << view.json_path << "," << object.label << "," << r.label << "," << r.label_confidence << ","
+                << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << "," << object_view.size() << ","
+                << object.visibility << "\n";
+    }
+    catch (const InputError&)
+    {
+      ++evaluation.skipped;
+    }
+  }
+  return frame;
+}
+
+int evaluateDataset(const tools::Args& args, const Recogniser& recogniser)
+{
+  const float min_visibility = float(args.number("min-visibility", 0.5));
+  OptionalOutputs outputs(args, "view,truth,predicted,label_confidence,p_box,p_cylinder,points,visibility");
+  DatasetEvaluation evaluation(recogniser, outputs.smoothing);
+  const std::vector<DatasetView> views = readDataset(args.required("dataset"));
+  for (const auto& [key, frames] : sequencesOf(views))
     for (const DatasetView* view : frames)
     {
-      const Cloud::Ptr cloud = loadCloud(*view);
-      std::vector<Eigen::Vector3f> centroids;
-      std::vector<Recognition> results;
-      std::vector<std::string> truths;
-      for (const auto& object : view->objects)
-      {
-        if (object.visibility < min_visibility)
-          continue;
-        const double start = tools::nowMs();
-        try
-        {
-          const ObjectView object_view(*cloud, object.indices, view->up, Eigen::Vector3f::Zero(),
-                                       recogniser.viewParams());
-          results.push_back(recogniser.recognise(object_view));
-          times.push_back(tools::nowMs() - start);
-          centroids.push_back(object_view.centroid());
-          truths.push_back(object.label);
-          const Recognition& r = results.back();
-          matrix.add(object.label, r.label);
-          shapes.add(shapeName(recogniser.shapeOf(object.label)), shapeName(likelierShape(r.shape_probabilities)));
-          if (outputs.errors.is_open() && r.label != object.label)
-            outputs.errors << view->json_path << "," << object.label << "," << r.label << "," << r.label_confidence
-                           << "," << r.shape_probabilities[0] << "," << r.shape_probabilities[1] << ","
-                           << object_view.size() << "," << object.visibility << "\n";
-        }
-        catch (const InputError&)
-        {
-          ++skipped;  // too few points with depth: segmentation would not report it either
-        }
-      }
-      if (!outputs.temporal)
-        continue;
-      const std::vector<Recognition> smoothed = smoother.update(centroids, results, recogniser);
-      for (std::size_t i = 0; i < smoothed.size(); ++i)
-        smoothed_matrix.add(truths[i], smoothed[i].label);
+      const tools::FrameResults frame = evaluateView(recogniser, *view, min_visibility, evaluation, outputs.errorsOrNull());
+      if (outputs.temporal)
+        evaluation.smoothed.add(std::to_string(key.first) + "/" + key.second, frame, recogniser);
     }
-  }
-  const tools::Timing timing = tools::summarise(times);
-  printMatrix("method " + recogniser.method() + ", " + std::to_string(timing.count) + " objects (" +
-                  std::to_string(skipped) + " too small), rows true, columns predicted:",
-              matrix);
+
+  const tools::Timing timing = tools::summarise(evaluation.times);
+  tools::printMatrix("method " + recogniser.method() + ", " + std::to_string(timing.count) + " objects (" +
+                         std::to_string(evaluation.skipped) + " too small), rows true, columns predicted:",
+                     evaluation.matrix);
   std::cout << "time per object: mean " << cv::format("%.2f", timing.mean_ms) << " ms, p95 "
             << cv::format("%.2f", timing.p95_ms) << " ms\n";
-  printMatrix("shape stage alone:", shapes);
+  tools::printMatrix("shape stage alone:", evaluation.shapes);
   if (outputs.temporal)
-    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", outputs.smoothing.weight) + "):",
-                smoothed_matrix);
+    tools::printMatrix("with temporal smoothing (weight " + cv::format("%.2f", outputs.smoothing.weight) + "):",
+                       evaluation.smoothed.matrix);
 
-  cv::FileStorage fs = openJson(options.get("json"));
-  fs << "models" << options.get("models") << "method" << recogniser.method() << "dataset" << options.get("dataset")
-     << "objects" << int(timing.count) << "min_visibility" << min_visibility << "unknown_threshold"
-     << recogniser.unknownThreshold();
-  writeMatrix(fs, matrix);
-  fs << "time_per_object_ms" << "{" << "mean" << timing.mean_ms << "p95" << timing.p95_ms << "}";
-  fs << "shape_stage" << "{";
-  writeMatrix(fs, shapes);
-  fs << "}";
+  std::ostringstream text;
+  tools::Json json(text);
+  beginReport(json, args, recogniser);
+  json.key("dataset").value(args.required("dataset")).key("objects").value(timing.count);
+  json.key("min_visibility").value(min_visibility).key("unknown_threshold").value(recogniser.unknownThreshold());
+  tools::writeMatrix(json, evaluation.matrix);
+  tools::writeTiming(json, "time_per_object_ms", timing);
+  writeShapeStage(json, evaluation.shapes);
   if (outputs.temporal)
-  {
-    fs << "temporal" << "{" << "weight" << outputs.smoothing.weight;
-    writeMatrix(fs, smoothed_matrix);
-    fs << "}";
-  }
-  if (options.has("png"))
-    cv::imwrite(options.get("png"), matrix.image("kitchen_recognition " + recogniser.method() + ": mean per-class " +
-                                                 cv::format("%.1f %%", 100 * matrix.meanClassAccuracy())));
+    writeSmoothed(json, evaluation.smoothed, false);
+  finishReport(json, text, args, evaluation.matrix, "kitchen_recognition " + recogniser.method() + ": mean per-class ");
   return 0;
 }
 
-tools::BagSegmentsOptions bagOptions(const tools::Options& options)
+// ---------------------------------------------------------------------- --bag
+
+void printBagReport(const tools::BagEvaluation& e, std::size_t bags)
 {
-  tools::BagSegmentsOptions b;
-  b.perception_params = options.get("perception-params", "");
-  b.reference_dir = options.get("reference-dir", "");
-  b.labelling.min_fraction = float(options.number("min-fraction", b.labelling.min_fraction));
-  return b;
-}
-
-/// Mean of the per-class accuracies of the classes with samples, leaving out `except`.
-double meanWithout(const ConfusionMatrix& m, const std::string& except)
-{
-  const std::vector<double> accuracy = m.perClassAccuracy();
-  double sum = 0;
-  int n = 0;
-  for (std::size_t c = 0; c < accuracy.size(); ++c)
-    if (m.total(int(c)) > 0 && m.classes()[c] != except)
-    {
-      sum += accuracy[c];
-      ++n;
-    }
-  return n ? sum / n : 0.0;
-}
-
-double lowestClass(const ConfusionMatrix& m)
-{
-  const std::vector<double> accuracy = m.perClassAccuracy();
-  double lowest = 1.0;
-  for (std::size_t c = 0; c < accuracy.size(); ++c)
-    if (m.total(int(c)) > 0)
-      lowest = std::min(lowest, accuracy[c]);
-  return lowest;
-}
-
-/// Predictions for the segments that are no object (arm, hand, fragments of the room).
-struct NonObjects
-{
-  int segments = 0;
-  std::map<std::string, int> labelled;  // predicted label -> count (kUnknownLabel included)
-  void add(const std::string& predicted) { ++segments, ++labelled[predicted]; }
-  int falseLabels() const
-  {
-    int n = 0;
-    for (const auto& [label, count] : labelled)
-      if (label != kUnknownLabel)
-        n += count;
-    return n;
-  }
-  void print(const std::string& title) const
-  {
-    std::cout << title << segments << " segments, " << falseLabels() << " given an object's name:";
-    for (const auto& [label, count] : labelled)
-      std::cout << " " << label << " " << count;
-    std::cout << "\n";
-  }
-  void write(cv::FileStorage& fs) const
-  {
-    fs << "segments" << segments << "false_labels" << falseLabels() << "false_label_rate"
-       << (segments ? double(falseLabels()) / segments : 0.0) << "labelled_as" << "{";
-    for (const auto& [label, count] : labelled)
-      fs << label << count;
-    fs << "}";
-  }
-};
-
-/// One segment's raw result, for the threshold sweep.
-struct Scored
-{
-  std::string truth, best;
-  float confidence;
-};
-
-int evaluateBags(const tools::Options& options, const Recogniser& recogniser)
-{
-  const std::vector<std::string> bags = options.list("bag");
-  const tools::BagSegmentsOptions bag_options = bagOptions(options);
-  const std::vector<std::string> object_labels = recogniser.objectLabels();
-  const std::set<std::string> classes(object_labels.begin(), object_labels.end());
-  ConfusionMatrix matrix(recogniser.objectLabels()), smoothed_matrix(recogniser.objectLabels());
-  ConfusionMatrix shapes({ shapeName(kShapes[0]), shapeName(kShapes[1]) });
-  NonObjects non_objects, smoothed_non_objects;
-  std::map<std::string, int> non_object_overlap;  // falsely named non-objects whose name is the object they touch
-  std::vector<Scored> scored;
-  OptionalOutputs outputs(options,
-                          "bag,camera,time,truth,overlap,fraction,points,predicted,label_confidence,p_box,p_cylinder");
-  std::map<std::string, TemporalSmoother> smoothers;  // per camera of the current bag
-  std::vector<double> object_ms, recognition_ms, segmentation_ms, frame_ms, steady_frame_ms, decode_ms;
-  std::size_t segments = 0, other_labels = 0, frames = 0;
-
-  for (const std::string& bag : bags)
-  {
-    smoothers.clear();
-    tools::forEachCameraFrame(bag, bag_options, [&](const tools::CameraFrame& frame) {
-      ++frames;
-      const double frame_start = tools::cpuMs();
-      std::vector<Eigen::Vector3f> centroids;
-      std::vector<Recognition> results;
-      std::vector<std::string> truths;
-      for (const tools::Segment& segment : frame.segments)
-      {
-        ++segments;
-        const double start = tools::cpuMs();
-        Recognition r;
-        Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
-        try
-        {
-          const ObjectView view(*frame.cloud, segment.indices, frame.up, frame.viewpoint, recogniser.viewParams());
-          r = recogniser.recognise(view);
-          centroid = view.centroid();
-        }
-        catch (const InputError&)
-        {
-          r.label = kUnknownLabel;  // as the nodelet: published as unknown
-          r.probabilities.assign(recogniser.labels().size(), 0.f);
-        }
-        object_ms.push_back(tools::cpuMs() - start);
-        const std::string& truth = segment.truth.label;
-        if (truth != kBackgroundLabel && !classes.count(truth))
-        {
-          ++other_labels;  // an object the model does not know
-          continue;
-        }
-        const auto best = std::max_element(r.probabilities.begin(), r.probabilities.end());
-        scored.push_back({ truth, recogniser.labels()[std::size_t(best - r.probabilities.begin())], *best });
-        if (truth == kBackgroundLabel)
-        {
-          non_objects.add(r.label);
-          if (r.label != kUnknownLabel && r.label == segment.truth.overlap)
-            ++non_object_overlap[r.label];
-        }
-        else
-        {
-          matrix.add(truth, r.label);
-          if (r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
-            shapes.add(shapeName(recogniser.shapeOf(truth)), shapeName(likelierShape(r.shape_probabilities)));
-        }
-        if (outputs.errors.is_open() && r.label != truth)
-          outputs.errors << bag << "," << frame.camera << "," << frame.time << "," << truth << ","
-                         << segment.truth.overlap << "," << segment.truth.fraction << "," << segment.truth.points << ","
-                         << r.label << "," << r.label_confidence << "," << r.shape_probabilities[0] << ","
-                         << r.shape_probabilities[1] << "\n";
-        if (centroid.allFinite() && !r.probabilities.empty() && r.shape_probabilities[0] + r.shape_probabilities[1] > 0)
-        {
-          centroids.push_back(centroid);
-          results.push_back(r);
-          truths.push_back(truth);
-        }
-      }
-      const double recognition = tools::cpuMs() - frame_start;
-      recognition_ms.push_back(recognition);
-      segmentation_ms.push_back(frame.segmentation_cpu_ms);
-      decode_ms.push_back(frame.decode_cpu_ms);
-      frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
-      if (!frame.icp_frame)
-        steady_frame_ms.push_back(frame.segmentation_cpu_ms + recognition);
-      if (!outputs.temporal)
-        return;
-      auto it = smoothers.find(frame.camera);
-      if (it == smoothers.end())
-        it = smoothers.emplace(frame.camera, TemporalSmoother(outputs.smoothing)).first;
-      const std::vector<Recognition> smoothed = it->second.update(centroids, results, recogniser);
-      for (std::size_t i = 0; i < smoothed.size(); ++i)
-      {
-        if (truths[i] == kBackgroundLabel)
-          smoothed_non_objects.add(smoothed[i].label);
-        else
-          smoothed_matrix.add(truths[i], smoothed[i].label);
-      }
-    });
-  }
-
-  const tools::Timing per_object = tools::summarise(object_ms), frame_all = tools::summarise(frame_ms),
-                      frame_steady = tools::summarise(steady_frame_ms), seg = tools::summarise(segmentation_ms),
-                      rec = tools::summarise(recognition_ms), decode = tools::summarise(decode_ms);
-  int object_segments = 0;
-  for (int c = 0; c < int(matrix.classes().size()); ++c)
-    object_segments += matrix.total(c);
-  printMatrix("method " + recogniser.method() + ", " + std::to_string(frames) + " camera frames of " +
-                  std::to_string(bags.size()) + " bag(s), " + std::to_string(object_segments) +
-                  " object segments, rows true, columns predicted:",
-              matrix);
+  const tools::SegmentTally& tally = e.tally;
+  tools::printMatrix("method " + e.recogniser.method() + ", " + std::to_string(e.frames) + " camera frames of " +
+                         std::to_string(bags) + " bag(s), " + std::to_string(tally.matrix.total()) +
+                         " object segments, rows true, columns predicted:",
+                     tally.matrix);
   std::cout << "mean per-class accuracy without cereals (the ten of thesis Table 14.1): "
-            << cv::format("%.4f", meanWithout(matrix, "cereals")) << ", lowest class "
-            << cv::format("%.4f", lowestClass(matrix)) << "\n";
-  non_objects.print("non-objects (segments in no object's box): ");
-  int overlap = 0;
-  for (const auto& [label, count] : non_object_overlap)
-    overlap += count;
-  std::cout << "  of the named ones, " << overlap << " carry the name of the object they touch (arm holding it)\n";
-  if (other_labels)
-    std::cout << other_labels << " segments of objects the model does not know, not counted\n";
-  printMatrix("shape stage alone:", shapes);
-  if (outputs.temporal)
+            << cv::format("%.4f", tally.matrix.meanClassAccuracy("cereals")) << ", lowest class "
+            << cv::format("%.4f", tally.matrix.lowestClassAccuracy()) << "\n";
+  tally.non_objects.print("non-objects (segments in no object's box): ");
+  std::cout << "  of the named ones, " << tally.namedAsTouchedObject()
+            << " carry the name of the object they touch (arm holding it)\n";
+  if (tally.other_labels)
+    std::cout << tally.other_labels << " segments of objects the model does not know, not counted\n";
+  tools::printMatrix("shape stage alone:", tally.shapes);
+  if (e.temporal)
   {
-    printMatrix("with temporal smoothing (weight " + cv::format("%.2f", outputs.smoothing.weight) + "):",
-                smoothed_matrix);
-    smoothed_non_objects.print("non-objects with temporal smoothing: ");
+    tools::printMatrix("with temporal smoothing (weight " + cv::format("%.2f", e.smoothed.params.weight) + "):",
+                       e.smoothed.matrix);
+    e.smoothed.non_objects.print("non-objects with temporal smoothing: ");
   }
-  // What a confidence threshold would trade: object segments kept right
-  // against non-objects named, on the raw best class of every segment.
   std::cout << "threshold sweep (label = best class if its probability >= t, else unknown):\n"
             << "     t  mean per-class  non-objects named\n";
-  std::vector<std::pair<float, std::pair<double, int>>> sweep;
-  for (float t = 0.f; t < 0.96f; t += 0.05f)
-  {
-    ConfusionMatrix m(object_labels);
-    int named = 0;
-    for (const Scored& s : scored)
-    {
-      const std::string label = s.confidence >= t && s.best != kBackgroundLabel ? s.best : kUnknownLabel;
-      if (s.truth == kBackgroundLabel)
-        named += label != kUnknownLabel;
-      else
-        m.add(s.truth, label);
-    }
-    sweep.push_back({ t, { m.meanClassAccuracy(), named } });
-    std::cout << cv::format("  %.2f  %14.4f  %17d\n", t, m.meanClassAccuracy(), named);
-  }
+  for (const tools::SweepPoint& p : tools::thresholdSweep(tally.scored, e.recogniser.objectLabels()))
+    std::cout << cv::format("  %.2f  %14.4f  %17d\n", p.threshold, p.mean_class_accuracy, p.non_objects_named);
+  const tools::Timing per_object = tools::summarise(e.times.object_ms), all = tools::summarise(e.times.frame_ms),
+                      steady = tools::summarise(e.times.steady_frame_ms);
   std::cout << "time per object (view + recognition): mean " << cv::format("%.2f", per_object.mean_ms) << " ms, p95 "
             << cv::format("%.2f", per_object.p95_ms) << " ms\n"
-            << "CPU time per camera frame (512x424, one core): segmentation " << cv::format("%.1f", seg.mean_ms)
-            << " ms + recognition " << cv::format("%.1f", rec.mean_ms) << " ms = "
-            << cv::format("%.1f", frame_all.mean_ms) << " ms (p95 " << cv::format("%.1f", frame_all.p95_ms)
-            << "); after the ICP frames " << cv::format("%.1f", frame_steady.mean_ms) << " ms (p95 "
-            << cv::format("%.1f", frame_steady.p95_ms) << ", " << frame_steady.count << " frames); decoding "
-            << cv::format("%.1f", decode.mean_ms) << " ms\n";
+            << "CPU time per camera frame (512x424, one core): segmentation "
+            << cv::format("%.1f", tools::summarise(e.times.segmentation_ms).mean_ms) << " ms + recognition "
+            << cv::format("%.1f", tools::summarise(e.times.recognition_ms).mean_ms) << " ms = "
+            << cv::format("%.1f", all.mean_ms) << " ms (p95 " << cv::format("%.1f", all.p95_ms)
+            << "); after the ICP frames " << cv::format("%.1f", steady.mean_ms) << " ms (p95 "
+            << cv::format("%.1f", steady.p95_ms) << ", " << steady.count << " frames); decoding "
+            << cv::format("%.1f", tools::summarise(e.times.decode_ms).mean_ms) << " ms\n";
+}
 
-  cv::FileStorage fs = openJson(options.get("json"));
-  fs << "models" << options.get("models") << "method" << recogniser.method() << "bags" << bags << "camera_frames"
-     << int(frames) << "segments" << int(segments) << "objects" << object_segments << "unknown_threshold"
-     << recogniser.unknownThreshold() << "min_fraction" << bag_options.labelling.min_fraction;
-  writeMatrix(fs, matrix);
-  fs << "mean_class_accuracy_without_cereals" << meanWithout(matrix, "cereals") << "lowest_class_accuracy"
-     << lowestClass(matrix);
-  fs << "non_objects" << "{";
-  non_objects.write(fs);
-  fs << "named_as_touched_object" << overlap << "}";
-  fs << "threshold_sweep" << "[";
-  for (const auto& [t, v] : sweep)
-    fs << "{" << "threshold" << t << "mean_class_accuracy" << v.first << "non_objects_named" << v.second << "}";
-  fs << "]";
-  fs << "time_per_object_ms" << "{" << "mean" << per_object.mean_ms << "p95" << per_object.p95_ms << "}";
-  fs << "time_per_frame_ms" << "{" << "segmentation" << seg.mean_ms << "recognition" << rec.mean_ms << "mean"
-     << frame_all.mean_ms << "p95" << frame_all.p95_ms << "after_icp_mean" << frame_steady.mean_ms << "after_icp_p95"
-     << frame_steady.p95_ms << "decoding" << decode.mean_ms << "}";
-  fs << "shape_stage" << "{";
-  writeMatrix(fs, shapes);
-  fs << "}";
-  if (outputs.temporal)
+void writeFrameTimes(tools::Json& json, const tools::FrameTimes& times)
+{
+  const tools::Timing all = tools::summarise(times.frame_ms), steady = tools::summarise(times.steady_frame_ms);
+  tools::writeTiming(json, "time_per_object_ms", tools::summarise(times.object_ms));
+  json.key("time_per_frame_ms").beginObject();
+  json.key("segmentation").value(tools::summarise(times.segmentation_ms).mean_ms);
+  json.key("recognition").value(tools::summarise(times.recognition_ms).mean_ms);
+  json.key("mean").value(all.mean_ms).key("p95").value(all.p95_ms);
+  json.key("after_icp_mean").value(steady.mean_ms).key("after_icp_p95").value(steady.p95_ms);
+  json.key("decoding").value(tools::summarise(times.decode_ms).mean_ms);
+  json.endObject();
+}
+
+void writeBagReport(tools::Json& json, const tools::BagEvaluation& e, const std::vector<std::string>& bags,
+                    float min_fraction)
+{
+  const tools::SegmentTally& tally = e.tally;
+  json.key("bags").array(bags).key("camera_frames").value(e.frames).key("segments").value(e.segments);
+  json.key("objects").value(tally.matrix.total()).key("unknown_threshold").value(e.recogniser.unknownThreshold());
+  json.key("min_fraction").value(min_fraction);
+  tools::writeMatrix(json, tally.matrix);
+  json.key("mean_class_accuracy_without_cereals").value(tally.matrix.meanClassAccuracy("cereals"));
+  json.key("lowest_class_accuracy").value(tally.matrix.lowestClassAccuracy());
+  json.key("non_objects").beginObject();
+  tally.non_objects.write(json);
+  json.key("named_as_touched_object").value(tally.namedAsTouchedObject()).endObject();
+  json.key("threshold_sweep").beginArray();
+  for (const tools::SweepPoint& p : tools::thresholdSweep(tally.scored, e.recogniser.objectLabels()))
+    json.beginObject()
+        .key("threshold").value(p.threshold)
+        .key("mean_class_accuracy").value(p.mean_class_accuracy)
+        .key("non_objects_named").value(p.non_objects_named)
+        .endObject();
+  json.endArray();
+  writeFrameTimes(json, e.times);
+  writeShapeStage(json, tally.shapes);
+  if (e.temporal)
+    writeSmoothed(json, e.smoothed, true);
+}
+
+int evaluateBags(const tools::Args& args, const Recogniser& recogniser)
+{
+  const std::vector<std::string> bags = args.list("bag");
+  const tools::BagSegmentsOptions bag_options = tools::bagSegmentsOptions(args, SegmentLabellingParams().min_fraction);
+  OptionalOutputs outputs(args, tools::kBagErrorsHeader);
+  tools::BagEvaluation evaluation(recogniser, outputs.temporal ? &outputs.smoothing : nullptr);
+  for (const std::string& bag : bags)
   {
-    fs << "temporal" << "{" << "weight" << outputs.smoothing.weight;
-    writeMatrix(fs, smoothed_matrix);
-    fs << "non_objects" << "{";
-    smoothed_non_objects.write(fs);
-    fs << "}" << "}";
+    evaluation.smoothed.restart();
+    tools::forEachCameraFrame(bag, bag_options,
+                              [&](const tools::CameraFrame& frame) { evaluation.add(frame, outputs.errorsOrNull()); });
   }
-  if (options.has("png"))
-    cv::imwrite(options.get("png"), matrix.image("kitchen_recognition " + recogniser.method() +
-                                                 " on segments: mean per-class " +
-                                                 cv::format("%.1f %%", 100 * matrix.meanClassAccuracy())));
+  printBagReport(evaluation, bags.size());
+  std::ostringstream text;
+  tools::Json json(text);
+  beginReport(json, args, recogniser);
+  writeBagReport(json, evaluation, bags, bag_options.labelling.min_fraction);
+  finishReport(json, text, args, evaluation.tally.matrix,
+               "kitchen_recognition " + recogniser.method() + " on segments: mean per-class ");
   return 0;
 }
+
+// --------------------------------------------------------------------- --mosd
 
 /// Table plane normal of an mOSD scene (labels 1..9), pointing to the camera.
 Eigen::Vector3f tableUp(const Cloud& cloud, const std::vector<std::uint32_t>& labels, const std::string& where)
@@ -488,9 +335,9 @@ Eigen::Vector3f tableUp(const Cloud& cloud, const std::vector<std::uint32_t>& la
   return normal.cast<float>();
 }
 
-int evaluateMosd(const tools::Options& options, const Recogniser& recogniser)
+int evaluateMosd(const tools::Args& args, const Recogniser& recogniser)
 {
-  const std::string dir = options.get("mosd");
+  const std::string dir = args.required("mosd");
   ConfusionMatrix matrix({ shapeName(Shape::kBox), shapeName(Shape::kCylinder) });
   std::vector<double> times;
   for (int scene = 0; scene <= 44; ++scene)
@@ -521,40 +368,38 @@ int evaluateMosd(const tools::Options& options, const Recogniser& recogniser)
       }
     }
   }
-  printMatrix("shape stage of method " + recogniser.method() + " on mOSD learn0-44 (" +
-                  std::to_string(times.size()) + " objects):",
-              matrix);
-  cv::FileStorage fs = openJson(options.get("json"));
-  fs << "models" << options.get("models") << "method" << recogniser.method() << "mosd" << dir << "objects"
-     << int(times.size());
-  writeMatrix(fs, matrix);
-  const tools::Timing timing = tools::summarise(times);
-  fs << "time_per_object_ms" << "{" << "mean" << timing.mean_ms << "p95" << timing.p95_ms << "}";
-  if (options.has("png"))
-    cv::imwrite(options.get("png"), matrix.image("shape stage on mOSD: " +
-                                                 cv::format("%.1f %%", 100 * matrix.meanClassAccuracy())));
+  tools::printMatrix("shape stage of method " + recogniser.method() + " on mOSD learn0-44 (" +
+                         std::to_string(times.size()) + " objects):",
+                     matrix);
+  std::ostringstream text;
+  tools::Json json(text);
+  beginReport(json, args, recogniser);
+  json.key("mosd").value(dir).key("objects").value(times.size());
+  tools::writeMatrix(json, matrix);
+  tools::writeTiming(json, "time_per_object_ms", tools::summarise(times));
+  finishReport(json, text, args, matrix, "shape stage on mOSD: ");
   return 0;
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  const tools::Options options(argc, argv, kUsage,
-                               { "models", "json", "dataset", "mosd", "png", "min-visibility", "unknown-threshold",
-                                 "temporal", "errors", "perception-params", "reference-dir", "min-fraction" },
-                               {}, { "bag" });
-  if (int(options.has("dataset")) + int(options.has("mosd")) + int(options.has("bag")) != 1)
-    options.fail("give exactly one of --dataset, --bag and --mosd");
-  options.get("json");
+  const tools::Args args(argc, argv, kUsage,
+                         { "models", "json", "dataset", "mosd", "png", "min-visibility", "unknown-threshold", "temporal",
+                           "errors", "perception-params", "reference-dir", "min-fraction" },
+                         {}, { "bag" });
+  if (int(args.has("dataset")) + int(args.has("mosd")) + int(args.has("bag")) != 1)
+    args.fail("give exactly one of --dataset, --bag and --mosd");
+  args.required("json");
   cv::setNumThreads(1);  // times per object are one-core figures
   try
   {
-    Recogniser recogniser = Recogniser::load(options.get("models"));
-    if (options.has("unknown-threshold"))
-      recogniser.setUnknownThreshold(float(options.number("unknown-threshold", 0)));
-    if (options.has("bag"))
-      return evaluateBags(options, recogniser);
-    return options.has("mosd") ? evaluateMosd(options, recogniser) : evaluateDataset(options, recogniser);
+    Recogniser recogniser = Recogniser::load(args.required("models"));
+    if (args.has("unknown-threshold"))
+      recogniser.setUnknownThreshold(float(args.number("unknown-threshold", 0)));
+    if (args.has("bag"))
+      return evaluateBags(args, recogniser);
+    return args.has("mosd") ? evaluateMosd(args, recogniser) : evaluateDataset(args, recogniser);
   }
   catch (const std::exception& e)
   {

@@ -1,9 +1,13 @@
-// Shared by the command-line tools: option parsing, timing statistics and the exit status.
+// Shared by the command-line tools: timing statistics, the confusion matrix in the
+// reports and the exit status. Options and the JSON writer are kitchen_perception's
+// (kitchen_perception/tool_util.h), shared with its tools.
 #pragma once
 
+#include "kitchen_recognition/evaluation.h"
+
+#include <kitchen_perception/tool_util.h>
+
 #include <exception>
-#include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -11,46 +15,36 @@ namespace kitchen_recognition
 {
 namespace tools
 {
-/// "--key value" and "--flag" options. Unknown options, missing values and
-/// missing required options exit with the usage text (status 2).
-class Options
-{
-public:
-  /// `valued` and `flags` list the accepted option names without "--".
-  /// `lists` are valued options that take one or more values ("--bags a.bag b.bag").
-  Options(int argc, char** argv, const std::string& usage, const std::set<std::string>& valued,
-          const std::set<std::string>& flags = {}, const std::set<std::string>& lists = {});
-  bool has(const std::string& key) const { return values_.count(key) > 0; }
-  std::string get(const std::string& key) const;  ///< exits when missing
-  std::string get(const std::string& key, const std::string& fallback) const;
-  double number(const std::string& key, double fallback) const;  ///< exits when not a number
-  /// Values of a list option (empty when not given).
-  std::vector<std::string> list(const std::string& key) const;
-  [[noreturn]] void fail(const std::string& message) const;
+using kitchen_perception::tools::Args;
+using kitchen_perception::tools::Json;
 
-private:
-  std::string program_;
-  std::string usage_;
-  std::map<std::string, std::string> values_;
-  std::map<std::string, std::vector<std::string>> lists_;
-};
-
-/// Mean and 95th percentile of durations in milliseconds.
+/// Mean and 95th percentile (kitchen_diagnostics::percentile) of durations in milliseconds.
 struct Timing
 {
   double mean_ms = 0;
   double p95_ms = 0;
   std::size_t count = 0;
 };
-Timing summarise(std::vector<double> milliseconds);
+/// All zero for no durations.
+Timing summarise(const std::vector<double>& milliseconds);
+/// {"mean": ..., "p95": ...} under `key`.
+void writeTiming(Json& json, const std::string& key, const Timing& timing);
 
 /// Monotonic clock in milliseconds.
 double nowMs();
+/// CPU time of this thread in milliseconds (the figures are one-core figures
+/// on a shared machine).
+double cpuMs();
+
+/// The matrix's keys of every report: classes, columns, confusion (row-normalised),
+/// counts, per_class_accuracy (of the classes with samples) and mean_class_accuracy.
+void writeMatrix(Json& json, const ConfusionMatrix& matrix);
+/// `title`, the table, the per-class and the mean per-class accuracy on stdout.
+void printMatrix(const std::string& title, const ConfusionMatrix& matrix);
 
 /// Prints "<program>: <what>" as the one stderr line of a tool stopped by `e` and returns
-/// its exit status: 2 for input it cannot use (std::invalid_argument, the base of both
-/// kitchen_recognition's and kitchen_perception's InputError: a malformed PCD file, say),
-/// 1 for any other failure.
+/// its exit status: 2 for input it cannot use (std::invalid_argument, the base of
+/// kitchen_perception's InputError: a malformed PCD file, say), 1 for any other failure.
 int reportFailure(const std::string& program, const std::exception& e);
 
 }  // namespace tools

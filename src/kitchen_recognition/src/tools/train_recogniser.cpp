@@ -56,11 +56,11 @@ std::map<std::string, std::vector<T>> draw(std::map<std::string, std::vector<T>>
   return candidates;
 }
 
-std::size_t fromDataset(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+std::size_t fromDataset(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
                         std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
 {
-  const float min_visibility = float(options.number("min-visibility", 0.5));
-  const std::vector<DatasetView> views = readDataset(options.get("dataset"));
+  const float min_visibility = float(args.number("min-visibility", 0.5));
+  const std::vector<DatasetView> views = readDataset(args.required("dataset"));
   // Draw the training objects of each label at random among the dataset's views.
   std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> candidates;
   for (std::size_t v = 0; v < views.size(); ++v)
@@ -72,7 +72,7 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
         candidates[object.label].emplace_back(v, o);
     }
   std::map<std::size_t, std::vector<std::size_t>> chosen;  // view -> objects
-  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(args.number("seed", 0))))
     for (const auto& [v, o] : list)
       chosen[v].push_back(o);
   for (const auto& [v, object_indices] : chosen)
@@ -96,19 +96,17 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
   return candidates.size();
 }
 
-std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+std::size_t fromBags(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
                      std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
 {
-  tools::BagSegmentsOptions bag_options;
-  bag_options.perception_params = options.get("perception-params", "");
-  bag_options.reference_dir = options.get("reference-dir", "");
-  bag_options.labelling.min_fraction = float(options.number("min-fraction", 0.8));
+  // No arm or neighbour in the training samples: 80 % of a segment in its object's box.
+  const tools::BagSegmentsOptions bag_options = tools::bagSegmentsOptions(args, 0.8f);
   // Views are small (the object's points only), so every candidate is kept
   // and the draw happens at the end.
   std::map<std::string, std::vector<std::shared_ptr<LabelledView>>> candidates, rejects;
   std::size_t background = 0, frames = 0;
-  const int background_views = int(options.number("background-views", 0));
-  for (const std::string& bag : options.list("bags"))
+  const int background_views = int(args.number("background-views", 0));
+  for (const std::string& bag : args.list("bags"))
     tools::forEachCameraFrame(bag, bag_options, [&](const tools::CameraFrame& frame) {
       ++frames;
       for (const auto& label : frame.ground_truth_labels)
@@ -142,11 +140,11 @@ std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser
   for (const auto& [label, list] : rejects)
     std::cout << ", " << list.size() << " of them for the reject class";
   std::cout << "\n";
-  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(args.number("seed", 0))))
     for (const auto& view : list)
       objects.push_back(*view);
   order.emplace(kBackgroundLabel, order.size());  // the reject class last
-  for (const auto& [label, list] : draw(rejects, background_views, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(rejects, background_views, unsigned(args.number("seed", 0))))
     for (const auto& view : list)
       objects.push_back(*view);
   return candidates.size() + rejects.size();
@@ -155,35 +153,35 @@ std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser
 
 int main(int argc, char** argv)
 {
-  const tools::Options options(argc, argv, kUsage,
-                               { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
-                                 "reference-dir", "min-fraction", "background-views" },
-                               {}, { "bags" });
-  if (options.has("dataset") == options.has("bags"))
-    options.fail("give exactly one of --dataset and --bags");
-  const int views_per_object = int(options.number("views", 30));
+  const tools::Args args(argc, argv, kUsage,
+                         { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
+                           "reference-dir", "min-fraction", "background-views" },
+                         {}, { "bags" });
+  if (args.has("dataset") == args.has("bags"))
+    args.fail("give exactly one of --dataset and --bags");
+  const int views_per_object = int(args.number("views", 30));
   if (views_per_object < 2)
-    options.fail("--views must be at least 2");
-  options.get("out");
+    args.fail("--views must be at least 2");
+  args.required("out");
   cv::setNumThreads(1);
   try
   {
-    Recogniser recogniser = Recogniser::forMethod(options.get("method", "improved"));
+    Recogniser recogniser = Recogniser::forMethod(args.get("method", "improved"));
     std::vector<LabelledView> objects;
     std::size_t skipped = 0;
     Order order;
-    const std::size_t classes = options.has("bags") ?
-                                    fromBags(options, recogniser, views_per_object, objects, skipped, order) :
-                                    fromDataset(options, recogniser, views_per_object, objects, skipped, order);
+    const std::size_t classes = args.has("bags") ?
+                                    fromBags(args, recogniser, views_per_object, objects, skipped, order) :
+                                    fromDataset(args, recogniser, views_per_object, objects, skipped, order);
     std::stable_sort(objects.begin(), objects.end(),
                      [&](const LabelledView& a, const LabelledView& b) { return order[a.label] < order[b.label]; });
     std::cout << "train_recogniser: method " << recogniser.method() << ", " << objects.size() << " objects of "
               << classes << " classes (" << skipped << " too small)\n";
     const double start = tools::nowMs();
     recogniser.train(objects);
-    recogniser.save(options.get("out"));
+    recogniser.save(args.required("out"));
     std::cout << "train_recogniser: trained in " << (tools::nowMs() - start) / 1000 << " s -> "
-              << options.get("out") << "\n";
+              << args.required("out") << "\n";
   }
   catch (const std::exception& e)
   {
