@@ -8,7 +8,7 @@ import pytest
 
 WORKSPACE = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
 ROS_ENV = os.path.join(WORKSPACE, 'scripts', 'ros-env.sh')
-SCRIPTS = ['setup', 'test', 'demo', 'evaluate-system', 'soak', 'screenshot', 'fresh-check']
+SCRIPTS = ['setup', 'test', 'demo', 'evaluate-system', 'soak', 'screenshot', 'fresh-check', 'multihost']
 
 
 def run(command, *args, cwd=WORKSPACE):
