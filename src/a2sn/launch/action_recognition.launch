@@ -7,7 +7,8 @@
   <arg name="action" default="/kitchen/action" doc="output kitchen_msgs/ActionState"/>
   <arg name="graphs_dir" default="" doc="directory of graph YAMLs; empty: build from master_sequences"/>
   <arg name="master_sequences" default="$(find a2sn)/config/master_sequences.yaml"/>
-  <arg name="train_params" default="false" doc="learn alpha, beta and edge weights when building"/>
+  <arg name="recogniser" default="" doc="when building: evidence (graphs pooling every training sequence) or states (the thesis's); empty: evidence unless train_params"/>
+  <arg name="train_params" default="false" doc="states recogniser: learn alpha, beta and edge weights when building"/>
   <arg name="rate_hz" default="1.0" doc="A2SN update (and publishing) rate"/>
   <arg name="plot_dir" default="" doc="write max_values.png there every 5 s; empty: no plotter"/>
   <arg name="min_confidence" default="0.0" doc="ignore detections whose label confidence is below this"/>
@@ -22,6 +23,7 @@
     <param name="master_sequences" value="$(arg master_sequences)"/>  <!-- used when graphs_dir is empty -->
     <param name="train" value="5"/>  <!-- training sequences per action when building -->
     <param name="seed" value="0"/>
+    <param name="recogniser" value="$(arg recogniser)"/>
     <param name="train_params" value="$(arg train_params)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
     <!-- alpha, beta, decay: unset = decision.yaml of graphs_dir, else the thesis's 5, 10, 0.9 -->

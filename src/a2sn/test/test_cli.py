@@ -70,8 +70,8 @@ def test_unwritable_output_exits_1(tmp_path, capsys):
 
 def test_evaluate_prints_table_and_writes_json_keys(tmp_path, capsys):
     out = tmp_path / "r.json"
-    assert main(["--no-progress", "evaluate", "--master-sequences", MASTER_SEQUENCES, "--tests", "40",
-                 "--seed", "3", "--json", str(out)]) == 0
+    assert main(["--no-progress", "evaluate", "--recogniser", "states", "--master-sequences", MASTER_SEQUENCES,
+                 "--tests", "40", "--seed", "3", "--json", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "True Positives" in printed and "thesis Table 15.1" in printed and "83.6 %" in printed
     result = json.loads(out.read_text())
@@ -81,19 +81,27 @@ def test_evaluate_prints_table_and_writes_json_keys(tmp_path, capsys):
     assert result["n_tests"] == 40 and (result["alpha"], result["beta"]) == (5.0, 10.0)
 
 
+def without_timing(doc):
+    """``doc`` without its CPU times (``*_cpu_s``), which no seed fixes."""
+    if isinstance(doc, dict):
+        return {k: without_timing(v) for k, v in doc.items() if not k.endswith("_cpu_s")}
+    return [without_timing(v) for v in doc] if isinstance(doc, list) else doc
+
+
 def test_evaluate_is_deterministic_for_a_seed(tmp_path):
     runs = []
     for name in ("a", "b"):
         out = tmp_path / (name + ".json")
         main(["--no-progress", "evaluate", "--master-sequences", MASTER_SEQUENCES, "--tests", "30", "--seed", "9",
               "--json", str(out)])
-        runs.append(json.loads(out.read_text()))
+        runs.append(without_timing(json.loads(out.read_text())))
     assert runs[0] == runs[1]
 
 
 def test_build_then_plot_from_the_graph_directory(tmp_path, capsys):
     graphs = tmp_path / "graphs"
-    assert main(["--no-progress", "build", "--master-sequences", MASTER_SEQUENCES, "--out", str(graphs)]) == 0
+    assert main(["--no-progress", "build", "--recogniser", "states", "--master-sequences", MASTER_SEQUENCES,
+                 "--out", str(graphs)]) == 0
     assert sorted(os.listdir(graphs)) == ["cacao.yaml", "cereals.yaml", "coffee.yaml", "decision.yaml"]
     assert main(["plot", "--graphs", str(graphs), "--events", "31-41-91-61-32-62-42", "--action", "coffee",
                  "--out", str(tmp_path / "png")]) == 0

@@ -14,7 +14,8 @@ from conftest import PACKAGE
 # Training, evaluation and the other tools of `a2sn`; `sequences` is the master-sequences and CSV
 # format, which the node never reads (graphs come from a graph directory).
 OFFLINE = ("training", "baseline", "metrics", "event_noise", "experiments", "standard_classifiers", "simulation",
-           "oracle", "plotting", "kscgr", "benchmark", "reference", "cli", "sequences")
+           "oracle", "plotting", "kscgr", "benchmark", "reference", "cli", "sequences", "breakfast", "calibration",
+           "early_baseline", "evidence_training", "evidence_protocols", "evidence_cli")
 ROS_MODULES = ("rospy", "genpy", "diagnostic_msgs", "diagnostic_msgs.msg", "kitchen_diagnostics",
                "kitchen_diagnostics.input_health", "kitchen_msgs", "kitchen_msgs.msg")
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import MASTER_SEQUENCES, PACKAGE
 from a2sn.cli import main
 
-BUILDS = {"trained": ["--train-params"], "thesis": []}  # graphs/<name>: extra `a2sn build` options
+BUILDS = {"trained": [], "thesis": ["--recogniser", "states"]}  # graphs/<name>: extra `a2sn build` options
 
 
 @pytest.mark.parametrize("name", sorted(BUILDS))

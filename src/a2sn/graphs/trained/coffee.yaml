@@ -1,75 +1,33 @@
-format: a2sn-graph/1
+format: a2sn-evidence-graph/1
 action: coffee
 objects: [cereals, cacao, sugar, coffee, yogurt, milk, bowl, spoon, mug]
-nodes:
-- id: 0
-  depth: 0
-  state: []
-- id: 1
-  depth: 1
-  state: [41]
-- id: 2
-  depth: 1
-  state: [91]
-- id: 3
-  depth: 2
-  state: [31, 91]
-- id: 4
-  depth: 2
-  state: [41, 61]
-- id: 5
-  depth: 2
-  state: [41, 91]
-- id: 6
-  depth: 3
-  state: [31, 41, 91]
-- id: 7
-  depth: 3
-  state: [31, 61, 91]
-- id: 8
-  depth: 3
-  state: [41, 61, 91]
-- id: 9
-  depth: 4
-  state: [31, 41, 61, 91]
-- id: 10
-  depth: 5
-  state: [31, 41, 42, 61, 91]
-- id: 11
-  depth: 5
-  state: [31, 41, 61, 62, 91]
-- id: 12
-  depth: 6
-  state: [31, 32, 41, 42, 61, 91]
-- id: 13
-  depth: 6
-  state: [31, 32, 41, 61, 62, 91]
-- id: 14
-  depth: 6
-  state: [31, 41, 42, 61, 62, 91]
-- id: 15
-  depth: 7
-  state: [31, 32, 41, 42, 61, 62, 91]
-  end: true
-edges:
-- {source: 0, target: 1, trigger: 41, weight: 729.0, factor: 1.0}
-- {source: 0, target: 2, trigger: 91, weight: 1.0, factor: 1.0}
-- {source: 1, target: 4, trigger: 61, weight: 1.0, factor: 1.0}
-- {source: 1, target: 5, trigger: 91, weight: 1.0, factor: 1.0}
-- {source: 2, target: 3, trigger: 31, weight: 729.0, factor: 1.0}
-- {source: 3, target: 7, trigger: 61, weight: 1.0, factor: 1.0}
-- {source: 4, target: 8, trigger: 91, weight: 1.0, factor: 0.5}
-- {source: 5, target: 6, trigger: 31, weight: 729.0, factor: 1.0}
-- {source: 5, target: 8, trigger: 61, weight: 1.0, factor: 0.5}
-- {source: 6, target: 9, trigger: 61, weight: 1.0, factor: 0.3333333333333333}
-- {source: 7, target: 9, trigger: 41, weight: 729.0, factor: 0.3333333333333333}
-- {source: 8, target: 9, trigger: 31, weight: 729.0, factor: 0.3333333333333333}
-- {source: 9, target: 10, trigger: 42, weight: 729.0, factor: 1.0}
-- {source: 9, target: 11, trigger: 62, weight: 1.0, factor: 1.0}
-- {source: 10, target: 12, trigger: 32, weight: 729.0, factor: 1.0}
-- {source: 10, target: 14, trigger: 62, weight: 1.0, factor: 0.5}
-- {source: 11, target: 13, trigger: 32, weight: 729.0, factor: 1.0}
-- {source: 11, target: 14, trigger: 42, weight: 729.0, factor: 0.5}
-- {source: 12, target: 15, trigger: 62, weight: 1.0, factor: 0.3333333333333333}
-- {source: 13, target: 15, trigger: 42, weight: 729.0, factor: 0.3333333333333333}
-- {source: 14, target: 15, trigger: 32, weight: 729.0, factor: 0.3333333333333333}
+sequences: 5
+onsets:
+- {event: 31, count: 5, active_s: 207.0}
+- {event: 32, count: 5, active_s: 56.0}
+- {event: 41, count: 5, active_s: 260.0}
+- {event: 42, count: 5, active_s: 42.0}
+- {event: 61, count: 5, active_s: 207.0}
+- {event: 62, count: 5, active_s: 62.0}
+- {event: 91, count: 5, active_s: 246.0}
+transitions:
+- {source: 0, target: 41, count: 4}
+- {source: 0, target: 91, count: 1}
+- {source: 31, target: 61, count: 3}
+- {source: 31, target: 62, count: 2}
+- {source: 32, target: 42, count: 2}
+- {source: 32, target: 62, count: 1}
+- {source: 41, target: 42, count: 1}
+- {source: 41, target: 61, count: 1}
+- {source: 41, target: 91, count: 3}
+- {source: 42, target: 32, count: 2}
+- {source: 42, target: 62, count: 1}
+- {source: 61, target: 31, count: 1}
+- {source: 61, target: 41, count: 1}
+- {source: 61, target: 42, count: 1}
+- {source: 61, target: 62, count: 1}
+- {source: 61, target: 91, count: 1}
+- {source: 62, target: 32, count: 3}
+- {source: 62, target: 42, count: 1}
+- {source: 91, target: 31, count: 4}
+- {source: 91, target: 61, count: 1}

@@ -1,9 +1,9 @@
-alpha: 0.0
-beta: 0.9
-decay: 0.9
+recogniser: evidence
+smoothing: 1.0
+order_weight: 0.25
+duration_weight: 0.0
+threshold: 0.1
 rate_hz: 1.0
-gamma: 6.0
-trained: true
-matching:
-  mode: exact
-event_weights: specificity
+max_false_positives: 0.05
+n_validation: 300
+n_folds: 1

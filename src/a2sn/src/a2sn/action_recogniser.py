@@ -22,6 +22,8 @@ from .batches import BatchRunner
 from .decision import NONE, PARAMETERS_FILE, load_parameters, relative_values
 from .engine import Pool, check_rate
 from .errors import A2SNError
+from .evidence import EvidenceModel, EvidenceRunner
+from .evidence_files import is_evidence_dir, load_model_dir
 from .graph import load_graph_dir
 from .objects import KitchenObjects
 from .settings import DEFAULT_DECAY, DEFAULT_RATE_HZ, THESIS_ALPHA, THESIS_BETA, Settings
@@ -41,7 +43,8 @@ class RecognitionState:
     stale: bool = False  # no objects for longer than lost_s: nothing is recognised
 
 
-def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_params=False, **overrides):
+def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_params=False, recogniser=None,
+                **overrides):
     """Graphs and {alpha, beta, decay, rate_hz} (and ``matching`` when decision.yaml or the
     overrides give it): from a graph directory (with its decision.yaml if present) or built
     from master sequences like ``a2sn build``; ``overrides`` (None values ignored) replace
@@ -49,6 +52,10 @@ def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_p
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if bool(graphs_dir) == bool(master_sequences):
         raise A2SNError("give exactly one of graphs_dir and master_sequences")
+    if graphs_dir and is_evidence_dir(graphs_dir):
+        return _evidence_model(graphs_dir, overrides)
+    if master_sequences and _builds_evidence(recogniser, train_params, overrides):
+        return _master_evidence_model(master_sequences, train, seed, overrides.get("rate_hz", DEFAULT_RATE_HZ))
     params = {"alpha": THESIS_ALPHA, "beta": THESIS_BETA, "decay": DEFAULT_DECAY, "rate_hz": DEFAULT_RATE_HZ}
     if graphs_dir:
         graphs = load_graph_dir(graphs_dir)
@@ -69,18 +76,73 @@ def load_graphs(graphs_dir=None, master_sequences=None, train=5, seed=0, train_p
     return graphs, params
 
 
+def _builds_evidence(recogniser, train_params, overrides):
+    """``recogniser`` (evidence or states), else the thesis's states when one of their
+    parameters is given, else the evidence recogniser (as ``a2sn build`` decides)."""
+    if recogniser not in (None, "evidence", "states"):
+        raise A2SNError("recogniser must be evidence or states, got %r" % (recogniser,))
+    states_given = train_params or bool(set(overrides) - {"rate_hz"})
+    if recogniser == "evidence" and states_given:
+        raise A2SNError("train_params, alpha, beta and decay belong to the states recogniser")
+    return recogniser == "evidence" or (recogniser is None and not states_given)
+
+
+def _master_evidence_model(master_sequences, train, seed, rate_hz):
+    """The evidence model ``a2sn build --master-sequences`` builds (validation generated apart)."""
+    # Training is loaded only when asked for: a node given a graph directory runs without it.
+    from .evidence_protocols import master_model
+    from .evidence_training import fit
+    objects, _, train_seqs, validation, _ = master_model(master_sequences, train, seed)
+    model, _ = fit(train_seqs, 1.0 / check_rate(rate_hz), validation=validation, objects=objects.names)
+    return model, {"rate_hz": float(rate_hz)}
+
+
+def _evidence_model(graphs_dir, overrides):
+    """(EvidenceModel, {rate_hz}) of an evidence graph directory; only the rate can be overridden."""
+    fixed = sorted(set(overrides) - {"rate_hz"})
+    if fixed:
+        raise A2SNError("%s: the evidence recogniser has no %s (its decision is calibrated in decision.yaml)"
+                        % (graphs_dir, ", ".join(fixed)))
+    model, params = load_model_dir(graphs_dir)
+    params.update(overrides)
+    check_rate(params["rate_hz"])
+    if model.objects is None or not model.objects:
+        raise A2SNError("%s: the graphs carry no object list: rebuild them with a2sn build" % graphs_dir)
+    return model, params
+
+
+def object_names(graphs):
+    """The object list of the thesis's graphs or of an evidence model."""
+    return graphs.objects if isinstance(graphs, EvidenceModel) else graphs[0].objects
+
+
+def describe(graphs, params):
+    """One line on what runs: the graphs and their decision parameters."""
+    if isinstance(graphs, EvidenceModel):
+        return "%d evidence graphs (%s), decision at log-odds %g, %g Hz" % (
+            len(graphs.actions), ", ".join(graphs.actions), graphs.threshold, params["rate_hz"])
+    return "%d graphs (%s), alpha %g, beta %g, decay %g, %g Hz" % (
+        len(graphs), ", ".join(g.action for g in graphs), params["alpha"], params["beta"], params["decay"],
+        params["rate_hz"])
+
+
 class ActionRecogniser:
     """Event extraction + a batch pool + the decision, with a short history for plotting."""
 
-    def __init__(self, graphs, extractor, alpha, beta, decay, rate_hz, batch_period_s=10.0,
-                 max_batch_age_s=120.0, min_utility=1e-3, history_s=120.0, matching=None):
-        self.actions = [g.action for g in graphs]
-        self.objects = KitchenObjects(graphs[0].objects)
-        self.extractor = extractor
+    def __init__(self, graphs, extractor, alpha=None, beta=None, decay=None, rate_hz=DEFAULT_RATE_HZ,
+                 batch_period_s=10.0, max_batch_age_s=120.0, min_utility=1e-3, history_s=120.0, matching=None):
+        """``graphs``: the thesis's graphs (with alpha, beta, decay) or an evidence.EvidenceModel."""
         self.dt = 1.0 / check_rate(rate_hz)
         period = batch_period_s if batch_period_s > 0 else float("inf")
-        pool = Pool(graphs, decay, matching=matching)
-        self.runner = BatchRunner(pool, self.dt, alpha, beta, period, max_batch_age_s, min_utility)
+        if isinstance(graphs, EvidenceModel):
+            self.actions = list(graphs.actions)
+            self.runner = EvidenceRunner(graphs, self.dt, period, max_batch_age_s)
+        else:
+            self.actions = [g.action for g in graphs]
+            pool = Pool(graphs, decay, matching=matching)
+            self.runner = BatchRunner(pool, self.dt, alpha, beta, period, max_batch_age_s, min_utility)
+        self.objects = KitchenObjects(object_names(graphs))
+        self.extractor = extractor
         self._lock = threading.Lock()
         self._events = []
         self._last_observed = None  # stamp of the last frame observed

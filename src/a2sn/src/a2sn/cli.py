@@ -11,10 +11,11 @@ import sys
 
 import numpy as np
 
-from . import benchmark, experiments, oracle, plotting, standard_classifiers
+from . import benchmark, breakfast, evidence_cli, evidence_protocols, experiments, oracle, plotting, \
+    standard_classifiers
 from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
-from .engine import NearestMatching, Pool, matching_to_dict
+from .engine import NearestMatching, Pool, check_rate, matching_to_dict
 from .errors import A2SNError
 from .event_noise import NoiseSettings
 from .experiments import THESIS_TABLE_15_1
@@ -158,6 +159,8 @@ def _makedirs(path):
 
 # ---------------------------------------------------------------- build
 def cmd_build(args):
+    if evidence_cli.recogniser(args) == "evidence":
+        return evidence_cli.build(args)
     settings = _settings(args)
     if args.master_sequences:
         run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
@@ -212,7 +215,40 @@ def _num(x):
     return "-" if x is None else "%.3g" % x
 
 
+def _evaluate_evidence(args):
+    rate_hz = args.rate if args.rate is not None else DEFAULT_RATE_HZ
+    check_rate(rate_hz)
+    if args.master_sequences:
+        result = evidence_protocols.master_protocol(args.master_sequences, args.train, args.tests, args.seed, rate_hz,
+                                                    args.validation, args.hold_present)
+        print("%d tests, %d training sequences per action, seed %d" % (result["n_tests"], args.train, args.seed))
+    elif args.train_sequences:
+        if not args.test_sequences:
+            raise A2SNError("--train-sequences needs --test-sequences")
+        result = evidence_protocols.csv_protocol(args.train_sequences, args.test_sequences, rate_hz)
+        print("%d test sequences (%s)" % (result["n_tests"], result["protocol"]))
+    else:
+        if not args.leave_one_group_out:
+            raise A2SNError("--sequences needs --leave-one-group-out COLUMN or regex:PATTERN")
+        result = evidence_protocols.logo_protocol(args.sequences, args.leave_one_group_out, rate_hz)
+        print("%d test sequences (%s)" % (result["n_tests"], result["protocol"]))
+    columns = [("A2SN (evidence)", result), ("naive Bayes", result["baseline"]),
+               ("early naive Bayes", result["early_baseline"])]
+    if args.master_sequences:
+        columns.append(("thesis Table 15.1", dict(THESIS_TABLE_15_1, alpha=THESIS_ALPHA, beta=THESIS_BETA, gamma=0.0)))
+    print(format_table(columns))
+    for fold in result.get("folds") or [result["selection"]]:
+        print("%straining: smoothing %g, order weight %g, duration weight %g, log-odds %g (early naive Bayes: "
+              "posterior %.10g), %.1f s CPU" % ("%s: " % fold["group"] if "group" in fold else "", fold["smoothing"],
+                                                fold["order_weight"], fold["duration_weight"], fold["threshold"],
+                                                fold["early_threshold"], fold["training_cpu_s"]))
+    _write_json(args.json, result)
+    return 0
+
+
 def cmd_evaluate(args):
+    if evidence_cli.recogniser(args) == "evidence":
+        return _evaluate_evidence(args)
     settings = _settings(args)
     progress = _progress(args)
     noise = NoiseSettings(args.drop_events, args.spurious_events, args.confusion)
@@ -239,7 +275,7 @@ def cmd_evaluate(args):
             result = experiments.logo_protocol(args.sequences, args.leave_one_group_out, settings, progress, noise,
                                                args.seed)
         columns = [("A2SN" + (" (trained)" if settings.train_params else ""), result),
-                   ("naive Bayes", result["baseline"])]
+                   ("naive Bayes", result["baseline"]), ("early naive Bayes", result["early_baseline"])]
         print("%d test sequences (%s)" % (result["n_tests"], result["protocol"]))
     print(format_table(columns))
     _write_json(args.json, result)
@@ -371,6 +407,10 @@ def cmd_classifiers(args):
         print("%-38s %5.1f %% %5.1f %% %5.1f %% %5.1f %%" % (r["name"], *(100 * r[k] for k in (
             "accuracy_at_25", "accuracy_at_50", "accuracy_at_75", "accuracy_at_end"))))
     print("wrong at the end for every classifier: %s" % (", ".join(result["missed_at_end_by_all"]) or "none"))
+    early = result["early_baseline"]
+    print("%s, early decisions: TP %.1f %%, FP %.1f %%, undetected %.1f %%, mean EDT %s"
+          % (early["name"], 100 * early["true_positive_rate"], 100 * early["false_positive_rate"],
+             100 * early["undetected_rate"], "-" if early["mean_edt"] is None else "%.1f %%" % (100 * early["mean_edt"])))
     _write_json(args.json, result)
     return 0
 
@@ -399,6 +439,12 @@ def cmd_convert_kscgr(args):
     return 0
 
 
+def cmd_convert_breakfast(args):
+    objects, sequences = breakfast.convert_to_csv(args.input, args.out, args.mapping)
+    print("%d performances, %d objects -> %s" % (len(sequences), len(objects), args.out))
+    return 0
+
+
 # ---------------------------------------------------------------- parser
 def _add_build_command(sub):
     p = sub.add_parser("build", help="build one graph YAML per action (+ decision.yaml)")
@@ -406,6 +452,7 @@ def _add_build_command(sub):
     src.add_argument("--master-sequences", metavar="FILE")
     src.add_argument("--sequences", metavar="CSV", help="labelled sequences, all used for training")
     _add_generation_options(p)
+    evidence_cli.add_recogniser_option(p)
     _add_run_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
     p.set_defaults(func=cmd_build)
@@ -421,6 +468,7 @@ def _add_evaluate_command(sub):
     p.add_argument("--leave-one-group-out", metavar="COLUMN_OR_RULE",
                    help="a CSV column (e.g. subject) or regex:PATTERN on the sequence name")
     p.add_argument("--tests", type=int, default=1000, help="generated test sequences (default 1000)")
+    evidence_cli.add_recogniser_option(p)
     _add_generation_options(p)
     _add_run_options(p)
     _add_noise_options(p)
@@ -509,9 +557,20 @@ def _add_convert_kscgr_command(sub):
     p.set_defaults(func=cmd_convert_kscgr)
 
 
+
+def _add_convert_breakfast_command(sub):
+    p = sub.add_parser("convert-breakfast", help="Breakfast Actions sub-action segments -> labelled-sequences CSV "
+                                                "(one camera per performance)")
+    p.add_argument("--in", dest="input", required=True, metavar="DIR", help="folder holding segments.csv")
+    p.add_argument("--mapping", default=breakfast.MAPPING_FILE, metavar="YAML",
+                   help="sub-action -> '<object> present|moving' (default: the package's data/breakfast_mapping.yaml)")
+    p.add_argument("--out", required=True, metavar="CSV")
+    p.set_defaults(func=cmd_convert_breakfast)
+
 #: One function per subcommand, adding its parser; in the order ``a2sn --help`` lists them.
 COMMANDS = (_add_build_command, _add_evaluate_command, _add_evaluate_streams_command, _add_plot_command,
-            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command)
+            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command,
+            _add_convert_breakfast_command)
 
 
 def build_parser():

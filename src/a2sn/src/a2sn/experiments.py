@@ -11,6 +11,7 @@ import numpy as np
 
 from .baseline import NaiveBayes
 from .decision import decide_trace
+from .early_baseline import NAME as EARLY_NAME, EarlyNaiveBayes
 from .engine import Pool, matching_to_dict
 from .errors import A2SNError
 from .event_noise import NoiseSettings
@@ -175,9 +176,10 @@ def master_protocol(path, n_train, n_tests, seed, settings, n_validation=100, ho
     return result
 
 
-def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None):
-    """A2SN (leave-one-out training if asked) and the naive Bayes baseline on the same tests,
-    made noisy first; returns the runs, the actions, the parameters and the noisy tests."""
+def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None, group=None):
+    """A2SN (leave-one-out training if asked), the naive Bayes baseline and the early one
+    (its validation folds by ``group``, see calibration.inner_folds) on the same tests, made
+    noisy first; returns the runs, the actions, the parameters and the noisy tests."""
     train_by_action = group_by_action(train_seqs)
     tests = noise.build(objects, train_seqs).apply_all(tests, rng)
     graphs, params = fit(train_by_action, objects, settings, None, progress, rng)
@@ -185,18 +187,23 @@ def _recordings(train_seqs, tests, objects, settings, noise, rng, progress=None)
     traces, decisions = run_a2sn(graphs, tests, params["alpha"], params["beta"], settings)
     bayes = NaiveBayes(train_by_action)
     runs = [bayes.run(s, settings.dt) for s in tests]
-    return (traces, decisions, [p for p, _ in runs], [d for _, d in runs]), actions, params, tests
+    early = EarlyNaiveBayes(train_seqs, settings.dt, group)
+    early_runs = [early.run(s, settings.dt) for s in tests]
+    return ((traces, decisions, [p for p, _ in runs], [d for _, d in runs], [p for p, _ in early_runs],
+             [d for _, d in early_runs]), actions, params, tests)
 
 
 def csv_protocol(train_csv, test_csv, settings, progress=None, noise=None, seed=0):
     """Graphs from one labelled CSV, tested on another; naive Bayes baseline beside."""
     noise = noise or NoiseSettings()
     objects, (train_seqs, tests) = load_labelled_sequences(train_csv, test_csv)
-    (traces, decisions, posteriors, nb_decisions), actions, params, tests = _recordings(
-        train_seqs, tests, objects, settings, noise, np.random.default_rng(seed), progress)
+    (traces, decisions, posteriors, nb_decisions, early_posteriors, early_decisions), actions, params, tests = \
+        _recordings(train_seqs, tests, objects, settings, noise, np.random.default_rng(seed), progress)
     result = _score(traces, decisions, tests, actions, settings)
     result.update(_parameters(params, settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, actions, settings), name="naive Bayes")
+    result["early_baseline"] = dict(_score(early_posteriors, early_decisions, tests, actions, settings),
+                                    name=EARLY_NAME)
     result.update(protocol="train/test CSV", noise=noise.describe(), seed=seed)
     return result
 
@@ -242,17 +249,21 @@ def logo_protocol(csv_path, rule, settings, progress=None, noise=None, seed=0):
     all_actions = sorted({s.action for s in sequences})
     tests, runs, folds = [], [], []
     for group, held_out, train_seqs in group_folds(sequences, rule, progress):
-        fold_runs, actions, params, held_out = _recordings(train_seqs, held_out, objects, settings, noise, rng)
+        fold_runs, actions, params, held_out = _recordings(train_seqs, held_out, objects, settings, noise, rng,
+                                                           group=lambda s: group_of(s, rule))
         tests += held_out
         runs.append(fold_runs)
         folds.append({"group": group, "n_tests": len(held_out), "alpha": params["alpha"],
                       "beta": params["beta"], "gamma": params["gamma"]})
-    traces, decisions, posteriors, nb_decisions = ([x for run in runs for x in run[i]] for i in range(4))
+    traces, decisions, posteriors, nb_decisions, early_posteriors, early_decisions = (
+        [x for run in runs for x in run[i]] for i in range(6))
     result = _score(traces, decisions, tests, all_actions, settings)
     # Trained parameters differ per fold ("folds"); the top-level values are their medians.
     result.update({k: float(np.median([f[k] for f in folds])) for k in ("alpha", "beta", "gamma")},
                   decay=settings.decay, rate_hz=settings.rate_hz, trained=settings.train_params,
                   matching=matching_to_dict(settings.matching), **training_perception(settings))
     result["baseline"] = dict(_score(posteriors, nb_decisions, tests, all_actions, settings), name="naive Bayes")
+    result["early_baseline"] = dict(_score(early_posteriors, early_decisions, tests, all_actions, settings),
+                                    name=EARLY_NAME)
     result.update(protocol="leave-one-group-out", group_rule=rule, folds=folds, noise=noise.describe(), seed=seed)
     return result

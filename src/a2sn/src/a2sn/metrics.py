@@ -35,35 +35,21 @@ def pad_traces(traces, fill=0.0):
 def evaluate(decisions, traces, lengths, labels, durations, dt, actions=None):
     """Aggregate indicators; arrays are padded: decisions (n, T) with NONE past each length,
     traces (n, T, graphs), labels (n,) graph indices, durations (n,) seconds."""
-    decisions = np.asarray(decisions)
     labels = np.asarray(labels)
-    n, n_ticks = decisions.shape
-    ticks = np.arange(n_ticks)
-    valid = ticks[None, :] < np.asarray(lengths)[:, None]
-    decided = (decisions != NONE) & valid
-    any_decision = decided.any(axis=1)
-    first = np.where(any_decision, decided.argmax(axis=1), -1)
-    first_label = np.where(any_decision, decisions[np.arange(n), np.maximum(first, 0)], NONE)
-    tp = any_decision & (first_label == labels)
-    fp = any_decision & (first_label != labels)
-
-    wrong = decided & (decisions != labels[:, None])
-    last_wrong = np.where(wrong.any(axis=1), n_ticks - 1 - wrong[:, ::-1].argmax(axis=1), -1)
-    correct_after = (decisions == labels[:, None]) & valid & (ticks[None, :] > last_wrong[:, None])
-    has_star = correct_after.any(axis=1)
-    t_star = (correct_after.argmax(axis=1) + 1) * dt
-    edt = np.where(has_star, np.minimum(t_star / np.asarray(durations, dtype=float), 1.0), 1.0)
+    n = len(labels)
+    any_decision, first, tp, fp, edt = first_decisions(decisions, lengths, labels, durations, dt)
+    valid = np.arange(np.shape(decisions)[1])[None, :] < np.asarray(lengths)[:, None]
 
     own = np.take_along_axis(traces, labels[:, None, None], axis=2)[..., 0]
     others = traces.copy()
     np.put_along_axis(others, labels[:, None, None], -np.inf, axis=2)
     other = others.max(axis=2) if traces.shape[2] > 1 else np.zeros_like(own)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # COD of posteriors near 0
         cod_all = np.where(other > 0, own / other, np.inf)
     cod_first = cod_all[np.arange(n), np.maximum(first, 0)]
     cod_tp = cod_first[tp]
     acod_ticks = valid & (other > 0)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):
         acod = np.where(acod_ticks, cod_all, 0.0).sum(axis=1) / acod_ticks.sum(axis=1)
 
     lengths = np.asarray(lengths)
@@ -89,6 +75,29 @@ def evaluate(decisions, traces, lengths, labels, durations, dt, actions=None):
                 "true_positive_rate": float(tp[labels == i].mean()) if (labels == i).any() else None}
             for i, a in enumerate(actions)}
     return result
+
+
+def first_decisions(decisions, lengths, labels, durations, dt):
+    """Per sequence of padded (n, T) ``decisions``: any decision, the first decision's tick,
+    true positive, false positive, EDT (1 where there is no consistent correct decision)."""
+    decisions = np.asarray(decisions)
+    labels = np.asarray(labels)
+    n, n_ticks = decisions.shape
+    ticks = np.arange(n_ticks)
+    valid = ticks[None, :] < np.asarray(lengths)[:, None]
+    decided = (decisions != NONE) & valid
+    any_decision = decided.any(axis=1)
+    first = np.where(any_decision, decided.argmax(axis=1), -1)
+    first_label = np.where(any_decision, decisions[np.arange(n), np.maximum(first, 0)], NONE)
+    tp = any_decision & (first_label == labels)
+    fp = any_decision & (first_label != labels)
+    wrong = decided & (decisions != labels[:, None])
+    last_wrong = np.where(wrong.any(axis=1), n_ticks - 1 - wrong[:, ::-1].argmax(axis=1), -1)
+    correct_after = (decisions == labels[:, None]) & valid & (ticks[None, :] > last_wrong[:, None])
+    has_star = correct_after.any(axis=1)
+    t_star = (correct_after.argmax(axis=1) + 1) * dt
+    edt = np.where(has_star, np.minimum(t_star / np.asarray(durations, dtype=float), 1.0), 1.0)
+    return any_decision, first, tp, fp, edt
 
 
 def _forced_choice(traces, ticks, labels):

@@ -22,9 +22,9 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from kitchen_diagnostics.input_health import InputHealth
 from kitchen_msgs.msg import ActionState, EventArray, ObjectArray
 
-from .action_recogniser import ActionRecogniser, load_graphs
 from .errors import A2SNError
 from .events import EventExtractor, Observation
+from .action_recogniser import ActionRecogniser, describe, load_graphs, object_names
 from .message_check import InputCheck
 from .worker import PeriodicWorker
 
@@ -66,13 +66,14 @@ class ActionRecognitionNode:
         graphs, params = load_graphs(
             graphs_dir=graphs_dir, master_sequences=None if graphs_dir else _param("master_sequences"),
             train=_typed_param("train", 5, int), seed=_typed_param("seed", 0, int),
-            train_params=_typed_param("train_params", False, bool),
+            train_params=_typed_param("train_params", False, bool), recogniser=_param("recogniser"),
             **{k: _param(k) for k in ("alpha", "beta", "decay", "rate_hz")})
         labels = _param("labels", {}) or {}
         if not isinstance(labels, dict):
             raise A2SNError("~labels must be a mapping from perception label to object name")
         thresholds = {k: _param(k) for k in EVENT_PARAMS}
-        extractor = EventExtractor(graphs[0].objects, labels, **{k: v for k, v in thresholds.items() if v is not None})
+        extractor = EventExtractor(object_names(graphs), labels,
+                                   **{k: v for k, v in thresholds.items() if v is not None})
         self.recogniser = ActionRecogniser(graphs, extractor,
                                            batch_period_s=_typed_param("batch_period_s", 10.0, float),
                                            max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
@@ -95,9 +96,7 @@ class ActionRecognitionNode:
         # Subscribe last: a callback may come at once and needs everything above. Raw bytes, deserialized
         # in on_raw_objects: rospy drops a publisher's connection for good on a message it cannot deserialize.
         self.subscriber = rospy.Subscriber("objects", rospy.AnyMsg, self.on_raw_objects, queue_size=10)
-        rospy.loginfo("action_recognition: %d graphs (%s), alpha %g, beta %g, decay %g, %g Hz",
-                      len(graphs), ", ".join(self.recogniser.actions), params["alpha"], params["beta"],
-                      params["decay"], self.rate_hz)
+        rospy.loginfo("action_recognition: %s", describe(graphs, params))
 
     def on_raw_objects(self, raw):
         """Subscriber thread: the serialized message -> on_objects, or reported when it is no ObjectArray."""

@@ -14,6 +14,8 @@ sees the events whose onset falls before the end of that tick (metrics.ACCURACY_
 - ``Gaussian, active share``: per event the fraction of the time it is active;
 - ``nearest neighbour, onset counts``: cosine, one neighbour.
 A figure reached by none of them is unlikely to be reached by a recogniser of these events.
+Beside them, the early decisions of the early naive Bayes baseline (early_baseline.py, its
+threshold chosen inside each fold's training groups): TP, FP, undetected, EDT.
 """
 import math
 from collections import Counter
@@ -22,8 +24,9 @@ import numpy as np
 
 from .baseline import NaiveBayes
 from .engine import check_rate
-from .experiments import group_folds
-from .metrics import ACCURACY_FRACTIONS
+from .early_baseline import NAME as EARLY_NAME, EarlyNaiveBayes
+from .experiments import group_folds, group_of
+from .metrics import ACCURACY_FRACTIONS, evaluate_runs
 from .sequences import group_by_action, load_labelled_sequences
 from .settings import DEFAULT_RATE_HZ
 
@@ -161,8 +164,12 @@ def classifiers_protocol(csv_path, rule, rate_hz=DEFAULT_RATE_HZ, progress=None)
     keys = ["accuracy_at_%d" % round(100 * f) for f in ACCURACY_FRACTIONS] + ["accuracy_at_end"]
     right = {name: np.zeros((len(sequences), len(keys)), dtype=bool) for name, _ in CLASSIFIERS}
     index = {id(s): i for i, s in enumerate(sequences)}
+    early_tests, early_runs = [], []
     for _, held_out, train_seqs in group_folds(sequences, rule, progress):
         train_by_action = group_by_action(train_seqs)
+        early = EarlyNaiveBayes(train_seqs, dt, lambda s: group_of(s, rule))
+        early_tests += held_out
+        early_runs += [early.run(s, dt) for s in held_out]
         for name, make in CLASSIFIERS:
             classifier = make(train_by_action, n_events)
             for s in held_out:
@@ -171,5 +178,8 @@ def classifiers_protocol(csv_path, rule, rate_hz=DEFAULT_RATE_HZ, progress=None)
     rows = [dict({k: float(right[name][:, j].mean()) for j, k in enumerate(keys)}, name=name)
             for name, _ in CLASSIFIERS]
     missed_by_all = [s.name for i, s in enumerate(sequences) if not any(right[n][i, -1] for n, _ in CLASSIFIERS)]
+    early = evaluate_runs([p for p, _ in early_runs], [d for _, d in early_runs],
+                          [actions.index(s.action) for s in early_tests], [s.duration for s in early_tests], dt)
     return {"protocol": "leave-one-group-out", "group_rule": rule, "n_tests": len(sequences),
-            "rate_hz": rate_hz, "classifiers": rows, "missed_at_end_by_all": missed_by_all}
+            "rate_hz": rate_hz, "classifiers": rows, "missed_at_end_by_all": missed_by_all,
+            "early_baseline": dict(early, name=EARLY_NAME)}

@@ -1,0 +1,137 @@
+"""The evidence recogniser (a2sn.evidence): pooled graphs, order evidence, calibration, the node's runner."""
+import time
+
+import numpy as np
+import pytest
+
+from a2sn import evidence
+from a2sn.confidence import MAX_FALSE_POSITIVES
+from a2sn.decision import NONE
+from a2sn.evidence import EvidenceModel, EvidenceRunner, build_graphs
+from a2sn.evidence_training import fit
+from a2sn.sequences import Sequence
+
+DT = 1.0
+
+
+def chain(name, action, events, gap=2.0, length=1.0):
+    """Events one after the other, each ``length`` s, ``gap`` s apart."""
+    return Sequence(name, action, [(e, i * gap, i * gap + length) for i, e in enumerate(events)])
+
+
+def model_of(sequences, smoothing=1.0, order_weight=0.0, threshold=0.9, duration_weight=0.0):
+    """``threshold``: the log-odds margin of a decision."""
+    return EvidenceModel(build_graphs(sequences, DT), smoothing, order_weight, duration_weight, threshold)
+
+
+def test_an_order_no_training_sequence_had_is_still_recognised():
+    train = [chain("a1", "a", [11, 21, 31]), chain("a2", "a", [21, 11, 31]),
+             chain("b1", "b", [41, 51, 61]), chain("b2", "b", [51, 41, 61])]
+    posteriors, decisions = model_of(train).run(chain("t", "a", [31, 11, 21]), DT)
+    assert posteriors[-1].argmax() == 0 and posteriors[-1, 0] > 0.9
+    assert decisions[-1] == 0
+
+
+def test_the_order_separates_actions_with_the_same_events_only_with_order_weight():
+    train = [chain("a%d" % i, "a", [11, 21, 31]) for i in range(3)] + \
+            [chain("b%d" % i, "b", [31, 21, 11]) for i in range(3)]
+    test = chain("t", "a", [11, 21, 31])
+    without, _ = model_of(train, order_weight=0.0).run(test, DT)
+    with_order, _ = model_of(train, order_weight=0.5).run(test, DT)
+    assert without[-1] == pytest.approx([0.5, 0.5])
+    assert with_order[-1, 0] > 0.8
+
+
+def test_repeats_are_evidence_of_the_action_that_repeats():
+    train = [chain("a", "a", [12, 12, 12, 12, 22]), chain("b", "b", [12, 22, 22, 22, 22])]
+    model = model_of(train)
+    once, _ = model.run(chain("t1", "a", [12, 22]), DT)
+    often, _ = model.run(chain("t2", "a", [12, 12, 12, 22]), DT)
+    assert often[-1, 0] > once[-1, 0] + 0.2
+
+
+def test_the_time_an_event_is_active_is_evidence_with_a_duration_weight():
+    train = [Sequence("a", "a", [(11, 0, 20), (21, 20, 22)]), Sequence("b", "b", [(11, 0, 2), (21, 2, 22)])]
+    test = Sequence("t", "a", [(11, 0, 15), (21, 15, 16)])
+    untimed, _ = model_of(train).run(test, DT)
+    timed, _ = model_of(train, duration_weight=0.3).run(test, DT)
+    assert untimed[-1] == pytest.approx([0.5, 0.5]) and timed[-1, 0] > 0.9
+
+
+def test_nothing_is_decided_before_the_first_onset():
+    model = model_of([chain("a", "a", [11]), chain("b", "b", [21])], threshold=0.5)
+    posteriors, decisions = model.run(Sequence("t", "a", [(11, 5.0, 6.0)]), DT)
+    assert (decisions[:5] == NONE).all() and decisions[5] == 0
+    assert posteriors[0] == pytest.approx([0.5, 0.5])
+
+
+def order_only_data(rng, n_per_action):
+    """Two actions with the same events, told apart by their order alone (with some swaps)."""
+    seqs = []
+    for i in range(n_per_action):
+        for action, order in (("a", [11, 21, 31, 41]), ("b", [41, 31, 21, 11])):
+            events = list(order)
+            j = int(rng.integers(3))
+            events[j], events[j + 1] = events[j + 1], events[j]
+            seqs.append(chain("%s%d" % (action, i), action, events))
+    return seqs
+
+
+def test_fit_learns_to_use_the_order_when_only_the_order_tells_the_actions_apart(rng):
+    model, selection = fit(order_only_data(rng, 10), DT)
+    assert model.order_weight > 0
+    assert selection["chosen"]["accuracy_at_end"] > 0.9
+
+
+def test_fit_keeps_the_validation_false_positives_within_the_bound(rng):
+    # half of the sequences of each action look like the other action: decisions must wait
+    seqs = order_only_data(rng, 10) + [chain("x%d" % i, "a", [41, 31, 21, 11]) for i in range(3)]
+    _, selection = fit(seqs, DT)
+    assert selection["chosen"]["false_positive_rate"] <= MAX_FALSE_POSITIVES
+    assert all(c["threshold"] > 0 for c in selection["candidates"])
+
+
+def test_fit_on_held_out_groups_never_validates_on_a_training_group(rng):
+    seqs = order_only_data(rng, 6)
+    for i, s in enumerate(seqs):
+        s.attributes["person"] = "p%d" % (i % 3)
+    _, selection = fit(seqs, DT, group=lambda s: s.attributes["person"])
+    assert selection["n_folds"] == 3 and selection["n_validation"] == len(seqs)
+
+
+def test_the_node_runner_decides_as_the_offline_run_does():
+    train = [chain("a1", "a", [11, 21, 31]), chain("a2", "a", [21, 11, 31]), chain("b", "b", [41, 21, 51])]
+    model = model_of(train, order_weight=0.5, threshold=0.8)
+    test = chain("t", "a", [21, 41, 11, 31])
+    posteriors, decisions = model.run(test, DT)
+    runner = EvidenceRunner(model, DT, period_s=float("inf"), max_age_s=1e9)
+    online = [(runner.tick(active), runner.values[0].copy()) for active in test.active_per_tick(DT)]
+    assert [d for d, _ in online] == list(decisions)
+    assert np.allclose([v for _, v in online], posteriors)
+
+
+def test_a_younger_batch_recognises_the_next_action():
+    train = [chain("a", "a", [11, 21]), chain("b", "b", [31, 41])]
+    runner = EvidenceRunner(model_of(train, threshold=0.75), DT, period_s=10.0, max_age_s=30.0)
+    stream = [[11], [], [21], []] + [[]] * 8 + [[31], [], [41], [], [31], [], [41]] + [[]] * 20
+    decided = [runner.tick(events) for events in stream]
+    assert decided[3] == 0 and decided[18] == 1
+    assert len(runner.starts) <= 4  # batches older than max_age_s are retired
+
+
+def test_training_300_recordings_of_50_events_takes_at_most_60_s(rng):
+    actions = ["action%d" % i for i in range(10)]
+    typical = {a: rng.choice(np.arange(1, 41), size=15, replace=False) * 10 + 1 for a in actions}
+    seqs = []
+    for i in range(300):
+        a = actions[i % 10]
+        events = np.where(rng.random(50) < 0.7, rng.choice(typical[a], 50), rng.integers(1, 41, 50) * 10 + 2)
+        seqs.append(chain("r%d" % i, a, [int(e) for e in events], gap=3.0, length=2.0))
+    started = time.process_time()
+    _, selection = fit(seqs, DT)
+    assert time.process_time() - started <= 60.0
+    assert selection["training_cpu_s"] <= 60.0
+
+
+def test_softmax_of_log_likelihoods_is_the_posterior():
+    assert evidence.softmax(np.log([[1.0, 3.0]]))[0] == pytest.approx([0.25, 0.75])

@@ -1,0 +1,84 @@
+"""Evidence graph directories: what a2sn build writes, the node loads, and malformed files refused."""
+import os
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import PACKAGE
+from a2sn.cli import main
+from a2sn.errors import A2SNError
+from a2sn.events import EventExtractor
+from a2sn.evidence import EvidenceModel
+from a2sn.evidence_files import is_evidence_dir, load_model_dir
+from a2sn.action_recogniser import ActionRecogniser, load_graphs
+
+SHIPPED = os.path.join(PACKAGE, "graphs", "trained")
+CSV = "sequence,action,object,event,start_s,end_s\n" + "".join(
+    "%s%d,%s,%s,moving,%d,%d\n%s%d,%s,mug,present,0,30\n" % (a, i, a, o, 2 + i, 9 + i, a, i, a)
+    for i in range(6) for a, o in (("tea", "teabag"), ("soup", "pot")))
+
+
+@pytest.fixture
+def built(tmp_path):
+    csv = tmp_path / "s.csv"
+    csv.write_text(CSV)
+    out = tmp_path / "graphs"
+    assert main(["--no-progress", "build", "--sequences", str(csv), "--out", str(out)]) == 0
+    return out
+
+
+def test_build_from_recordings_writes_a_loadable_evidence_directory(built):
+    assert sorted(os.listdir(built)) == ["decision.yaml", "soup.yaml", "tea.yaml"]
+    assert is_evidence_dir(str(built))
+    model, params = load_model_dir(str(built))
+    assert model.actions == ["soup", "tea"] and model.objects == ["mug", "pot", "teabag"]
+    assert params == {"rate_hz": 1.0} and model.threshold > 0
+
+
+def test_the_node_loads_the_shipped_trained_graphs_and_recognises_coffee():
+    model, params = load_graphs(graphs_dir=SHIPPED)
+    assert isinstance(model, EvidenceModel) and model.actions == ["cacao", "cereals", "coffee"]
+    recogniser = ActionRecogniser(model, EventExtractor(model.objects, {}), **params)
+    coffee = [[91], [91, 41], [91, 41, 61], [91, 41, 61, 31], [91, 41, 61, 31, 42]]
+    states = []
+    for active in coffee:
+        recogniser.runner.tick(active)
+        states.append(recogniser.runner.values[recogniser.runner.reported])
+    assert np.argmax(states[-1]) == 2 and states[-1][2] >= model.threshold
+
+
+def test_thresholds_are_not_overridden_for_the_evidence_recogniser():
+    with pytest.raises(A2SNError, match="no alpha"):
+        load_graphs(graphs_dir=SHIPPED, alpha=1.0)
+
+
+def rewrite(path, change):
+    doc = yaml.safe_load(path.read_text())
+    change(doc)
+    path.write_text(yaml.safe_dump(doc))
+
+
+@pytest.mark.parametrize("file_name, change, problem", [
+    ("decision.yaml", lambda d: d.update(alpha=5), "unknown key 'alpha'"),
+    ("decision.yaml", lambda d: d.pop("threshold"), "missing key 'threshold'"),
+    ("decision.yaml", lambda d: d.update(threshold=-1), "threshold must be a number in"),
+    ("decision.yaml", lambda d: d.update(order_weight=2), "order_weight must be a number in"),
+    ("decision.yaml", lambda d: d.update(smoothing="1"), "smoothing must be a number"),
+    ("decision.yaml", lambda d: d.update(rate_hz=0), "rate must be"),
+    ("tea.yaml", lambda d: d.update(format="a2sn-graph/1"), "not an evidence graph"),
+    ("tea.yaml", lambda d: d.update(weights=[]), "unknown key 'weights'"),
+    ("tea.yaml", lambda d: d.pop("transitions"), "missing key 'transitions'"),
+    ("tea.yaml", lambda d: d["onsets"][0].update(count=-1), "count must be an integer >= 0"),
+    ("tea.yaml", lambda d: d["onsets"][0].update(count=99), "do not add up"),
+    ("tea.yaml", lambda d: d["onsets"][0].update(active_s="2"), "active_s must be a number"),
+    ("tea.yaml", lambda d: d.update(sequences=7), "out of the start node"),
+    ("tea.yaml", lambda d: d["transitions"][0].update(target=777), "joins an event without onsets"),
+    ("tea.yaml", lambda d: d.update(objects=["mug"]), "different object lists"),
+])
+def test_malformed_files_are_refused_naming_the_file_and_the_problem(built, file_name, change, problem):
+    rewrite(built / file_name, change)
+    with pytest.raises(A2SNError, match=problem) as e:
+        load_model_dir(str(built))
+    assert str(built) in str(e.value) and "\n" not in str(e.value)
+
