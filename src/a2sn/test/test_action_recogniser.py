@@ -10,7 +10,7 @@ from a2sn.action_recogniser import ActionRecogniser, load_graphs
 
 @pytest.fixture(scope="module")
 def built():
-    return load_graphs(master_sequences=MASTER_SEQUENCES, train=5, seed=0)
+    return load_graphs(master_sequences=MASTER_SEQUENCES, train=5, seed=0, recogniser="states")
 
 
 def test_recogniser_recognises_a_coffee_task_before_it_ends(built):

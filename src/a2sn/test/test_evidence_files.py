@@ -1,14 +1,14 @@
 """Evidence graph directories: what a2sn build writes, the node loads, and malformed files refused."""
 import os
 
-import numpy as np
 import pytest
 import yaml
 
-from conftest import PACKAGE
+from coffee_task import coffee_frames
+from conftest import MASTER_SEQUENCES, PACKAGE
 from a2sn.cli import main
 from a2sn.errors import A2SNError
-from a2sn.events import EventExtractor
+from a2sn.events import EventExtractor, Observation
 from a2sn.evidence import EvidenceModel
 from a2sn.evidence_files import is_evidence_dir, load_model_dir
 from a2sn.action_recogniser import ActionRecogniser, load_graphs
@@ -36,16 +36,20 @@ def test_build_from_recordings_writes_a_loadable_evidence_directory(built):
     assert params == {"rate_hz": 1.0} and model.threshold > 0
 
 
-def test_the_node_loads_the_shipped_trained_graphs_and_recognises_coffee():
-    model, params = load_graphs(graphs_dir=SHIPPED)
+@pytest.mark.parametrize("source", ["shipped directory", "built at start"])
+def test_the_node_recognises_a_coffee_task_with_the_evidence_recogniser(source):
+    model, params = (load_graphs(graphs_dir=SHIPPED) if source == "shipped directory" else
+                     load_graphs(master_sequences=MASTER_SEQUENCES))
     assert isinstance(model, EvidenceModel) and model.actions == ["cacao", "cereals", "coffee"]
-    recogniser = ActionRecogniser(model, EventExtractor(model.objects, {}), **params)
-    coffee = [[91], [91, 41], [91, 41, 61], [91, 41, 61, 31], [91, 41, 61, 31, 42]]
+    recogniser = ActionRecogniser(model, EventExtractor(model.objects, labels={"nescafe": "coffee"}), **params)
     states = []
-    for active in coffee:
-        recogniser.runner.tick(active)
-        states.append(recogniser.runner.values[recogniser.runner.reported])
-    assert np.argmax(states[-1]) == 2 and states[-1][2] >= model.threshold
+    for i, frame in enumerate(coffee_frames()):
+        recogniser.observe(i * 0.5, [Observation(label, p) for label, p in frame.items()])
+        if i % 2 == 1:  # 1 Hz ticks, 2 frames per tick
+            states.append(recogniser.tick())
+    recognised = [s.recognised for s in states if s.recognised]
+    assert recognised and set(recognised) == {"coffee"}
+    assert next(i for i, s in enumerate(states) if s.recognised) < 0.8 * len(states)
 
 
 def test_thresholds_are_not_overridden_for_the_evidence_recogniser():
