@@ -18,6 +18,7 @@
   <exec_depend>kitchen_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-networkx</exec_depend>
@@ -25,7 +26,7 @@
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
 
-  <test_depend>rosbag</test_depend>
+  <exec_depend>rosbag</exec_depend>  <!-- a2sn demonstrations reads bags; the node never imports it -->
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -33,21 +33,10 @@
     <param name="frame_id" value="world"/>  <!-- empty: any frame -->
     <param name="max_objects" value="300"/>
 
-    <!-- Event extraction (a2sn.events.EventExtractor) -->
+    <!-- Event extraction (a2sn.events.EventExtractor): config/events.yaml, two of its values from args -->
     <rosparam param="labels" command="load" file="$(find a2sn)/config/labels.yaml"/>
-    <param name="confirm_frames" value="$(arg confirm_frames)"/>  <!-- frames to confirm present / moving -->
-    <param name="lost_s" value="2.0"/>  <!-- unseen this long: no longer present -->
-    <param name="move_m" value="0.05"/>  <!-- horizontal displacement that means moving -->
-    <param name="lift_m" value="0.03"/>  <!-- vertical displacement that means moving -->
-    <param name="still_m" value="0.02"/>  <!-- stays within this ... -->
-    <param name="still_s" value="1.0"/>  <!-- ... this long: no longer moving -->
+    <rosparam command="load" file="$(find a2sn)/config/events.yaml"/>
+    <param name="confirm_frames" value="$(arg confirm_frames)"/>
     <param name="min_confidence" value="$(arg min_confidence)"/>
-    <!-- Only objects inside the table volume count (world frame, kitchen_sim's worktop):
-         [min_x, max_x, min_y, max_y, min_z, max_z]; shelves and the floor are outside. -->
-    <rosparam param="region">[-1.0, 1.0, -0.4, 0.4, 0.85, 1.6]</rosparam>
-    <!-- Objects become present only resting on the table top (world z, metres): the arm and
-         hand over the table are not taken for objects. Unset support_z: no such check. -->
-    <param name="support_z" value="0.90"/>
-    <param name="support_m" value="0.03"/>
   </node>
 </launch>

@@ -93,6 +93,16 @@ class ActionRecogniser:
             self._events = self.extractor.update(stamp, observations)
             return list(self._events)
 
+    def take_over(self, previous):
+        """Continues the input of ``previous`` (the recogniser this one replaces): its objects' tracks,
+        events and last frame time; the graphs start from their start nodes."""
+        with previous._lock:
+            self.extractor.adopt_tracks(previous.extractor)
+            last_observed = previous._last_observed
+        with self._lock:
+            self._events = self.extractor.active
+            self._last_observed = last_observed
+
     def reset(self):
         """Forgets every object, event and graph activation (the input started over)."""
         with self._lock:

@@ -13,12 +13,20 @@ Perception labels are mapped to object names with ``labels`` (e.g. ``nescafe: co
 labels that map to no object ("", "unknown", other objects) are ignored. With a ``region``
 (the table's volume), objects outside it (on the shelves, in the person's hands far above the
 table) are not seen at all: "present" means present on the table.
+
+``extractor_from_params`` builds the extractor from the node's private parameters (the keys of
+config/events.yaml): the node and ``a2sn demonstrations`` extract events by the same rules.
 """
 import math
 from dataclasses import dataclass
 
 from .errors import A2SNError
 from .objects import KitchenObjects
+
+
+#: The node's parameters of event extraction besides ``labels`` (config/events.yaml, launch overrides).
+EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region",
+                "support_z", "support_m")
 
 
 @dataclass
@@ -70,6 +78,13 @@ class EventExtractor:
 
     def reset(self):
         self._tracks = {name: _Track() for name in self.objects.names}
+
+    def adopt_tracks(self, other):
+        """Carry the tracks of the objects ``other`` (an extractor being replaced) shares with this one,
+        so that their events go on without waiting for ``confirm_frames`` again."""
+        for name, track in other._tracks.items():
+            if name in self._tracks:
+                self._tracks[name] = _Track(**vars(track))
 
     def update(self, stamp, observations):
         """One frame at time ``stamp`` (seconds); returns the active event ids, ascending."""
@@ -144,6 +159,19 @@ class EventExtractor:
             track.moving = False
             track.displaced_streak = 0
             track.rest = track.still_anchor
+
+
+def extractor_from_params(objects, params):
+    """An EventExtractor for ``objects`` from a mapping of the node's parameters (``labels`` and
+    EVENT_PARAMS; absent, None or "" values take the defaults)."""
+    labels = params.get("labels") or {}
+    if not isinstance(labels, dict):
+        raise A2SNError("labels must be a mapping from perception label to object name")
+    thresholds = {k: params[k] for k in EVENT_PARAMS if params.get(k) not in (None, "")}
+    try:
+        return EventExtractor(objects, labels, **thresholds)
+    except (TypeError, ValueError) as e:
+        raise A2SNError("event extraction parameters: %s" % e) from None
 
 
 def _region(region):

@@ -21,16 +21,15 @@ import rospy
 from diagnostic_msgs.msg import DiagnosticStatus
 from kitchen_diagnostics.input_health import InputHealth
 from kitchen_msgs.msg import ActionState, EventArray, ObjectArray
+from std_srvs.srv import Trigger, TriggerResponse
 
 from .action_recogniser import ActionRecogniser, load_graphs
 from .errors import A2SNError
-from .events import EventExtractor, Observation
-from .message_check import InputCheck
+from .events import extractor_from_params
+from .message_check import input_check_from_params
 from .worker import PeriodicWorker
 
 SIM_CLOCK_POLL_S = 0.01  # real seconds between looks at a simulated clock, which may run fast (rosbag play -r 4)
-EVENT_PARAMS = ("confirm_frames", "lost_s", "move_m", "lift_m", "still_m", "still_s", "min_confidence", "region",
-                "support_z", "support_m")
 
 
 def _param(name, default=None):
@@ -50,36 +49,14 @@ def _typed_param(name, default, kind):
     return kind(value)
 
 
-def _box_bottom(obj):
-    """Height of the lowest corner of an object's oriented box (z up)."""
-    q, d = obj.pose.orientation, obj.dimensions
-    # third row of the box's rotation matrix: how much each box axis points up
-    up = (2 * (q.x * q.z - q.w * q.y), 2 * (q.y * q.z + q.w * q.x), 1 - 2 * (q.x * q.x + q.y * q.y))
-    return obj.pose.position.z - 0.5 * (abs(up[0]) * d.x + abs(up[1]) * d.y + abs(up[2]) * d.z)
-
-
 class ActionRecognitionNode:
     """Loads the graphs, wires the recogniser to the topics, runs the worker threads."""
 
     def __init__(self):
-        graphs_dir = _param("graphs_dir")  # when set, it wins over ~master_sequences
-        graphs, params = load_graphs(
-            graphs_dir=graphs_dir, master_sequences=None if graphs_dir else _param("master_sequences"),
-            train=_typed_param("train", 5, int), seed=_typed_param("seed", 0, int),
-            train_params=_typed_param("train_params", False, bool),
-            **{k: _param(k) for k in ("alpha", "beta", "decay", "rate_hz")})
-        labels = _param("labels", {}) or {}
-        if not isinstance(labels, dict):
-            raise A2SNError("~labels must be a mapping from perception label to object name")
-        thresholds = {k: _param(k) for k in EVENT_PARAMS}
-        extractor = EventExtractor(graphs[0].objects, labels, **{k: v for k, v in thresholds.items() if v is not None})
-        self.recogniser = ActionRecogniser(graphs, extractor,
-                                           batch_period_s=_typed_param("batch_period_s", 10.0, float),
-                                           max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
+        self.recogniser, params = self.load_recogniser()
         self.rate_hz = params["rate_hz"]
         self.frame_id = ""
-        self.input_check = InputCheck(frame_id=_param("frame_id", "world") or "",
-                                      max_objects=_typed_param("max_objects", 300, int))
+        self.input_check = input_check_from_params(rospy.get_param("~"))
         self.health = InputHealth("input", self.diagnose_staleness)
         self.events_pub = rospy.Publisher("events", EventArray, queue_size=10)
         self.action_pub = rospy.Publisher("action", ActionState, queue_size=10)
@@ -95,9 +72,41 @@ class ActionRecognitionNode:
         # Subscribe last: a callback may come at once and needs everything above. Raw bytes, deserialized
         # in on_raw_objects: rospy drops a publisher's connection for good on a message it cannot deserialize.
         self.subscriber = rospy.Subscriber("objects", rospy.AnyMsg, self.on_raw_objects, queue_size=10)
-        rospy.loginfo("action_recognition: %d graphs (%s), alpha %g, beta %g, decay %g, %g Hz",
-                      len(graphs), ", ".join(self.recogniser.actions), params["alpha"], params["beta"],
-                      params["decay"], self.rate_hz)
+        self.reload_service = rospy.Service("~reload", Trigger, self.on_reload)
+        rospy.loginfo("action_recognition: %s", _described(self.recogniser, params))
+
+    @staticmethod
+    def load_recogniser():
+        """(ActionRecogniser, decision parameters) from the current parameters: ~graphs_dir (it wins)
+        or ~master_sequences; A2SNError when they do not load."""
+        graphs_dir = _param("graphs_dir")
+        graphs, params = load_graphs(
+            graphs_dir=graphs_dir, master_sequences=None if graphs_dir else _param("master_sequences"),
+            train=_typed_param("train", 5, int), seed=_typed_param("seed", 0, int),
+            train_params=_typed_param("train_params", False, bool),
+            **{k: _param(k) for k in ("alpha", "beta", "decay", "rate_hz")})
+        extractor = extractor_from_params(graphs[0].objects, rospy.get_param("~"))
+        recogniser = ActionRecogniser(graphs, extractor, batch_period_s=_typed_param("batch_period_s", 10.0, float),
+                                      max_batch_age_s=_typed_param("max_batch_age_s", 120.0, float), **params)
+        return recogniser, params
+
+    def on_reload(self, _request):
+        """Service thread: the graphs of ~graphs_dir again (it may have been set anew); the input and pool
+        threads go on with the old recogniser until the new one has loaded, which then takes the objects
+        over. Graphs that do not load leave the old ones running."""
+        try:
+            recogniser, params = self.load_recogniser()
+            if params["rate_hz"] != self.rate_hz:
+                raise A2SNError("rate_hz %g differs from the running %g Hz: restart the node for it"
+                                % (params["rate_hz"], self.rate_hz))
+        except (A2SNError, OSError) as e:
+            rospy.logerr("action_recognition: reload refused, the old graphs keep running: %s", e)
+            return TriggerResponse(success=False, message="kept the old graphs: %s" % e)
+        recogniser.take_over(self.recogniser)
+        self.recogniser = recogniser  # one assignment: each thread sees the old or the new recogniser whole
+        description = _described(recogniser, params)
+        rospy.loginfo("action_recognition: reloaded %s", description)
+        return TriggerResponse(success=True, message=description)
 
     def on_raw_objects(self, raw):
         """Subscriber thread: the serialized message -> on_objects, or reported when it is no ObjectArray."""
@@ -114,19 +123,18 @@ class ActionRecognitionNode:
 
     def on_objects(self, msg):
         """Subscriber thread: one frame of objects -> events (kept for the next tick)."""
-        stamp = msg.header.stamp.to_sec()
-        observations = [Observation(o.label, (o.pose.position.x, o.pose.position.y, o.pose.position.z),
-                                    o.label_confidence, _box_bottom(o)) for o in msg.objects]
+        recogniser = self.recogniser  # the same one for the whole frame, should a reload replace it
         last_stamp = self.input_check.last_stamp
-        verdict = self.input_check.check(stamp, msg.header.frame_id, observations)
+        verdict = self.input_check.check_message(msg)
+        stamp = msg.header.stamp.to_sec()
         if verdict.restart:
             # A bag that loops or a restarted simulation: what was seen belongs to another run.
             rospy.logwarn("action_recognition: objects went back %.1f s in time (input restarted?): "
                           "recognition starts over", last_stamp - stamp)
-            self.recogniser.reset()
+            recogniser.reset()
         if verdict.observations is not None:
             self.frame_id = msg.header.frame_id
-            self.recogniser.observe(stamp, verdict.observations)
+            recogniser.observe(stamp, verdict.observations)
         if verdict.problems:
             self.health.rejected("; ".join(verdict.problems))
         else:
@@ -174,6 +182,12 @@ class ActionRecognitionNode:
         for worker in (self.pool_worker, self.plot_worker):
             if worker:
                 worker.stop(timeout=2.0)
+
+
+def _described(recogniser, params):
+    return "%d graphs (%s), alpha %g, beta %g, decay %g, %g Hz" % (
+        len(recogniser.actions), ", ".join(recogniser.actions), params["alpha"], params["beta"], params["decay"],
+        params["rate_hz"])
 
 
 def main():
