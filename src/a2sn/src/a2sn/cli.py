@@ -1,5 +1,5 @@
 """The ``a2sn`` command-line tool: build, evaluate, evaluate-streams, plot, oracle, classifiers, bench,
-convert-kscgr.
+convert-kscgr, demonstrations.
 
 Bad input ends with one line on stderr and exit status 2; an output that cannot be written
 with one line and status 1.
@@ -11,7 +11,7 @@ import sys
 
 import numpy as np
 
-from . import benchmark, experiments, oracle, plotting, standard_classifiers
+from . import benchmark, demonstrations, experiments, oracle, plotting, standard_classifiers
 from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
@@ -511,7 +511,8 @@ def _add_convert_kscgr_command(sub):
 
 #: One function per subcommand, adding its parser; in the order ``a2sn --help`` lists them.
 COMMANDS = (_add_build_command, _add_evaluate_command, _add_evaluate_streams_command, _add_plot_command,
-            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command)
+            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command,
+            demonstrations.add_command)
 
 
 def build_parser():
