@@ -14,7 +14,7 @@ from conftest import PACKAGE
 # Training, evaluation and the other tools of `a2sn`; `sequences` is the master-sequences and CSV
 # format, which the node never reads (graphs come from a graph directory).
 OFFLINE = ("training", "baseline", "metrics", "event_noise", "experiments", "standard_classifiers", "simulation",
-           "oracle", "plotting", "kscgr", "benchmark", "reference", "cli", "sequences", "demonstrations")
+           "oracle", "plotting", "kscgr", "benchmark", "reference", "cli", "sequences", "demonstrations", "mixed")
 ROS_MODULES = ("rospy", "genpy", "diagnostic_msgs", "diagnostic_msgs.msg", "std_srvs", "std_srvs.srv",
                "kitchen_diagnostics", "kitchen_diagnostics.input_health", "kitchen_msgs", "kitchen_msgs.msg")
 

@@ -5,13 +5,15 @@ Bad input ends with one line on stderr and exit status 2; an output that cannot 
 with one line and status 1.
 """
 import argparse
+import glob
 import json
 import os
 import sys
+import tempfile
 
 import numpy as np
 
-from . import benchmark, demonstrations, experiments, oracle, plotting, standard_classifiers
+from . import benchmark, demonstrations, experiments, mixed, oracle, plotting, standard_classifiers
 from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, matching_to_dict
@@ -159,19 +161,30 @@ def _makedirs(path):
 # ---------------------------------------------------------------- build
 def cmd_build(args):
     settings = _settings(args)
-    if args.master_sequences:
+    if not (args.master_sequences or args.sequences):
+        raise A2SNError("give --master-sequences, --sequences or both")
+    if args.sequences:
+        if args.models:
+            mixed.check_known_objects(args.sequences, args.models,
+                                      args.labels or demonstrations.package_config("labels.yaml"))
+        graphs, params, _ = mixed.mixed_graphs(args.master_sequences, args.sequences, args.train, args.seed, settings,
+                                               args.hold_present, _progress(args))
+    else:
         run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
                                         args.hold_present, _progress(args))
         graphs, params = run.graphs, run.params
-    else:
-        objects, (sequences,) = load_labelled_sequences(args.sequences)
-        graphs, params = experiments.fit(group_by_action(sequences), objects, settings, None, _progress(args))
     out = _makedirs(args.out)
+    new = tempfile.mkdtemp(prefix=".build-", dir=out)  # written apart first: a failed export replaces nothing
     for g in graphs:
-        g.export(os.path.join(out, "%s.yaml" % g.action))
-    save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
+        g.export(os.path.join(new, "%s.yaml" % g.action))
+    save_parameters(os.path.join(new, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
                     settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
                     matching=matching_to_dict(settings.matching), **experiments.training_perception(settings))
+    for old in glob.glob(os.path.join(out, "*.yaml")):  # an action no longer built must not stay loaded
+        os.remove(old)
+    for name in os.listdir(new):
+        os.replace(os.path.join(new, name), os.path.join(out, name))
+    os.rmdir(new)
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -402,9 +415,13 @@ def cmd_convert_kscgr(args):
 # ---------------------------------------------------------------- parser
 def _add_build_command(sub):
     p = sub.add_parser("build", help="build one graph YAML per action (+ decision.yaml)")
-    src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--master-sequences", metavar="FILE")
-    src.add_argument("--sequences", metavar="CSV", help="labelled sequences, all used for training")
+    p.add_argument("--master-sequences", metavar="FILE", help="actions from master sequences (generated training)")
+    p.add_argument("--sequences", nargs="+", metavar="CSV", help="actions from labelled sequences (recordings), all "
+                                                                 "used for training; with --master-sequences: both")
+    p.add_argument("--models", metavar="DIR", help="with --sequences: refuse objects this kitchen_recognition model "
+                                                   "never reports (its labels mapped by --labels)")
+    p.add_argument("--labels", metavar="FILE", help="perception label -> object name (default: a2sn's "
+                                                    "config/labels.yaml)")
     _add_generation_options(p)
     _add_run_options(p)
     p.add_argument("--out", required=True, metavar="DIR")

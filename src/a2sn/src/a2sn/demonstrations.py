@@ -31,18 +31,19 @@ def node_params(params_file=None, config_dir=None):
         if not isinstance(params, dict):
             raise A2SNError("%s: expected a mapping of the node's parameters" % params_file)
         return params
-    config_dir = config_dir or _package_config_dir()
+    config_dir = config_dir or os.path.dirname(package_config("events.yaml"))
     params = load_yaml(os.path.join(config_dir, "events.yaml"))
     params["labels"] = load_yaml(os.path.join(config_dir, "labels.yaml"))
     return params
 
 
-def _package_config_dir():
+def package_config(name):
+    """The path of a file of a2sn's config/ (found by rospkg, as installed or in the workspace)."""
     import rospkg
     try:
-        return os.path.join(rospkg.RosPack().get_path("a2sn"), "config")
+        return os.path.join(rospkg.RosPack().get_path("a2sn"), "config", name)
     except rospkg.ResourceNotFound:
-        raise A2SNError("package a2sn not found: give --params FILE (source devel/setup.bash?)") from None
+        raise A2SNError("package a2sn not found (source devel/setup.bash?): give the file") from None
 
 
 def read_object_frames(path, topic):
