@@ -9,6 +9,7 @@
   <arg name="ground_truth" default="$(eval '' if source == 'kinect2' else find('kitchen_bringup') + '/config/ground_truth/' + camera + '.pcd')"
        doc="world-frame reference cloud for the ICP refinement of the camera pose; empty keeps the tf calibration"/>
   <arg name="recognition_method" default="improved_reject" doc="improved_reject (hands and arms: unknown) | improved | thesis"/>
+  <arg name="recognition_model_dir" default="" doc="directory of model directories (one per method); empty: kitchen_recognition's"/>
 
   <machine name="$(arg machine)" address="$(arg machine)" env-loader="$(find kitchen_bringup)/scripts/env_loader" default="true"/>
 
@@ -32,5 +33,6 @@
     <arg name="objects" value="$(arg camera)/object_segmentation/objects"/>
     <arg name="output" value="$(arg camera)/objects"/>
     <arg name="method" value="$(arg recognition_method)"/>
+    <arg name="model_dir" value="$(arg recognition_model_dir)"/>
   </include>
 </launch>
