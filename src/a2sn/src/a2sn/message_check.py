@@ -29,8 +29,10 @@ class Verdict:
 def input_check_from_params(params):
     """The InputCheck of a mapping of the node's parameters (``frame_id``, ``max_objects``)."""
     frame_id, max_objects = params.get("frame_id", "world"), params.get("max_objects", 300)
-    if not isinstance(frame_id, str) or isinstance(max_objects, bool) or not isinstance(max_objects, int):
-        raise A2SNError("frame_id must be a string and max_objects an integer, got %r and %r" % (frame_id, max_objects))
+    if not isinstance(frame_id, str):
+        raise A2SNError("~frame_id must be a string, got %r" % (frame_id,))
+    if isinstance(max_objects, bool) or not isinstance(max_objects, int):
+        raise A2SNError("~max_objects must be an integer, got %r" % (max_objects,))
     return InputCheck(frame_id, max_objects)
 
 
