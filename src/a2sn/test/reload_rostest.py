@@ -82,6 +82,7 @@ class ReloadTest(unittest.TestCase):
         with self.lock:
             self.assertEqual(self.arrivals[-1][2], ('cacao', 'cereals', 'coffee'))  # the old graphs run on
 
+        self.wait_for('an object present', lambda: self.present and self.present[-1], 60.0)
         with self.lock:
             before = len(self.present)
         taken = self.reload(new_graphs)
