@@ -15,9 +15,9 @@ from conftest import PACKAGE
 # format, which the node never reads (graphs come from a graph directory).
 OFFLINE = ("training", "baseline", "metrics", "event_noise", "experiments", "standard_classifiers", "simulation",
            "oracle", "plotting", "kscgr", "benchmark", "reference", "cli", "sequences", "breakfast", "calibration",
-           "early_baseline", "evidence_training", "evidence_protocols", "evidence_cli")
-ROS_MODULES = ("rospy", "genpy", "diagnostic_msgs", "diagnostic_msgs.msg", "kitchen_diagnostics",
-               "kitchen_diagnostics.input_health", "kitchen_msgs", "kitchen_msgs.msg")
+           "early_baseline", "evidence_training", "evidence_protocols", "evidence_cli", "demonstrations", "mixed")
+ROS_MODULES = ("rospy", "genpy", "diagnostic_msgs", "diagnostic_msgs.msg", "std_srvs", "std_srvs.srv",
+               "kitchen_diagnostics", "kitchen_diagnostics.input_health", "kitchen_msgs", "kitchen_msgs.msg")
 
 IMPORT_THE_NODE = """
 import json, sys, types

@@ -44,7 +44,7 @@
     </node>
 
     <include file="$(find a2sn)/launch/action_recognition.launch">
-      <arg name="graphs_dir" value="$(find a2sn)/graphs/$(arg a2sn_graphs)"/>
+      <arg name="graphs_dir" value="$(arg a2sn_graphs_dir)"/>
       <arg name="plot_dir" value="$(arg plot_dir)"/>
       <arg name="min_confidence" value="$(arg min_confidence)"/>
       <arg name="confirm_frames" value="4"/>

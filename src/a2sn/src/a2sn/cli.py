@@ -1,18 +1,20 @@
 """The ``a2sn`` command-line tool: build, evaluate, evaluate-streams, plot, oracle, classifiers, bench,
-convert-kscgr.
+convert-kscgr, demonstrations.
 
 Bad input ends with one line on stderr and exit status 2; an output that cannot be written
 with one line and status 1.
 """
 import argparse
+import glob
 import json
 import os
 import sys
+import tempfile
 
 import numpy as np
 
-from . import benchmark, breakfast, evidence_cli, evidence_protocols, experiments, oracle, plotting, \
-    standard_classifiers
+from . import benchmark, breakfast, demonstrations, evidence_cli, evidence_protocols, experiments, mixed, \
+    oracle, plotting, standard_classifiers
 from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
 from .engine import NearestMatching, Pool, check_rate, matching_to_dict
@@ -158,23 +160,43 @@ def _makedirs(path):
 
 
 # ---------------------------------------------------------------- build
+def replace_graph_dir(out, write):
+    """``write(directory)`` apart first, then its files replace the YAML files of ``out``: a failed
+    write replaces nothing, and an action no longer built does not stay loaded."""
+    out = _makedirs(out)
+    new = tempfile.mkdtemp(prefix=".build-", dir=out)
+    write(new)
+    for old in glob.glob(os.path.join(out, "*.yaml")):
+        os.remove(old)
+    for name in os.listdir(new):
+        os.replace(os.path.join(new, name), os.path.join(out, name))
+    os.rmdir(new)
+    return out
+
+
 def cmd_build(args):
+    if not (args.master_sequences or args.sequences):
+        raise A2SNError("give --master-sequences, --sequences or both")
+    if args.sequences and args.models:
+        mixed.check_known_objects(args.sequences, args.models, args.labels or demonstrations.package_config("labels.yaml"))
     if evidence_cli.recogniser(args) == "evidence":
-        return evidence_cli.build(args)
+        return evidence_cli.build(args, replace_graph_dir)
     settings = _settings(args)
-    if args.master_sequences:
+    if args.sequences:
+        graphs, params, _ = mixed.mixed_graphs(args.master_sequences, args.sequences, args.train, args.seed, settings,
+                                               args.hold_present, _progress(args))
+    else:
         run = experiments.master_graphs(args.master_sequences, args.train, args.seed, settings, args.validation,
                                         args.hold_present, _progress(args))
         graphs, params = run.graphs, run.params
-    else:
-        objects, (sequences,) = load_labelled_sequences(args.sequences)
-        graphs, params = experiments.fit(group_by_action(sequences), objects, settings, None, _progress(args))
-    out = _makedirs(args.out)
-    for g in graphs:
-        g.export(os.path.join(out, "%s.yaml" % g.action))
-    save_parameters(os.path.join(out, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
-                    settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
-                    matching=matching_to_dict(settings.matching), **experiments.training_perception(settings))
+    def write(directory):
+        for g in graphs:
+            g.export(os.path.join(directory, "%s.yaml" % g.action))
+        save_parameters(os.path.join(directory, PARAMETERS_FILE), params["alpha"], params["beta"], settings.decay,
+                        settings.rate_hz, gamma=params["gamma"], trained=settings.train_params,
+                        matching=matching_to_dict(settings.matching), **experiments.training_perception(settings))
+
+    out = replace_graph_dir(args.out, write)
     for g in graphs:
         print("%-16s %4d nodes %4d edges" % (g.action, g.n_nodes, g.n_edges))
     print("alpha %g, beta %g, gamma %g -> %s" % (params["alpha"], params["beta"], params["gamma"], out))
@@ -448,9 +470,13 @@ def cmd_convert_breakfast(args):
 # ---------------------------------------------------------------- parser
 def _add_build_command(sub):
     p = sub.add_parser("build", help="build one graph YAML per action (+ decision.yaml)")
-    src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--master-sequences", metavar="FILE")
-    src.add_argument("--sequences", metavar="CSV", help="labelled sequences, all used for training")
+    p.add_argument("--master-sequences", metavar="FILE", help="actions from master sequences (generated training)")
+    p.add_argument("--sequences", nargs="+", metavar="CSV", help="actions from labelled sequences (recordings), all "
+                                                                 "used for training; with --master-sequences: both")
+    p.add_argument("--models", metavar="DIR", help="with --sequences: refuse objects this kitchen_recognition model "
+                                                   "never reports (its labels mapped by --labels)")
+    p.add_argument("--labels", metavar="FILE", help="perception label -> object name (default: a2sn's "
+                                                    "config/labels.yaml)")
     _add_generation_options(p)
     evidence_cli.add_recogniser_option(p)
     _add_run_options(p)
@@ -570,7 +596,7 @@ def _add_convert_breakfast_command(sub):
 #: One function per subcommand, adding its parser; in the order ``a2sn --help`` lists them.
 COMMANDS = (_add_build_command, _add_evaluate_command, _add_evaluate_streams_command, _add_plot_command,
             _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command,
-            _add_convert_breakfast_command)
+            _add_convert_breakfast_command, demonstrations.add_command)
 
 
 def build_parser():

@@ -1,9 +1,8 @@
 """The ``a2sn`` tool's side of the evidence recogniser: which recogniser a command runs, and
 ``a2sn build`` of an evidence graph directory (cli.py holds the rest of the tool)."""
-from . import evidence_files, evidence_protocols, evidence_training
+from . import evidence_files, evidence_protocols, evidence_training, mixed
 from .engine import check_rate
 from .errors import A2SNError
-from .sequences import load_labelled_sequences
 from .settings import DEFAULT_RATE_HZ, FALSE_POSITIVE_COST
 
 #: Options of the thesis's state formalism (and of the test noise it is measured under), with their
@@ -30,18 +29,20 @@ def add_recogniser_option(p):
                         "(default); states: the thesis's state graphs (default when one of their options is given)")
 
 
-def build(args):
-    """``a2sn build`` with the evidence recogniser."""
+def build(args, replace_graph_dir):
+    """``a2sn build`` with the evidence recogniser; ``replace_graph_dir(out, write)`` writes the directory."""
     rate_hz = check_rate(args.rate if args.rate is not None else DEFAULT_RATE_HZ)
     dt = 1.0 / rate_hz
-    if args.master_sequences:
+    if args.sequences:  # recorded actions, with the generated ones of --master-sequences: chosen by inner folds
+        objects, by_action = mixed.training_sequences(args.master_sequences, args.sequences, args.train, args.seed,
+                                                      args.hold_present)
+        train_seqs = [s for sequences in by_action.values() for s in sequences]
+        validation = None
+    else:
         objects, _, train_seqs, validation, _ = evidence_protocols.master_model(
             args.master_sequences, args.train, args.seed, args.validation, args.hold_present)
-    else:
-        objects, (train_seqs,) = load_labelled_sequences(args.sequences)
-        validation = None
     model, selection = evidence_training.fit(train_seqs, dt, validation=validation, objects=objects.names)
-    evidence_files.save_model(args.out, model, rate_hz, selection)
+    replace_graph_dir(args.out, lambda directory: evidence_files.save_model(directory, model, rate_hz, selection))
     for g in model.graphs:
         print("%-16s %4d sequences %4d events %4d transitions" % (g.action, g.n_sequences, len(g.onsets),
                                                                  len(g.transitions)))
