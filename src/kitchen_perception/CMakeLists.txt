@@ -50,7 +50,9 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 # ROS-free library: one class per stage (include/kitchen_perception/*.h).
 add_library(${PROJECT_NAME}
   src/lib/geometry.cpp
+  src/lib/object_box.cpp
   src/lib/object_segmentation.cpp
+  src/lib/part_merging.cpp
   src/lib/pcd_file.cpp
   src/lib/pipeline.cpp
   src/lib/plane_segmentation.cpp
