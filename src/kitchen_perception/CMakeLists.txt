@@ -100,10 +100,12 @@ if(CATKIN_ENABLE_TESTING)
     test/main.cpp
     test/test_config_mapping.cpp
     test/test_object_segmentation.cpp
+    test/test_part_merging.cpp
     test/test_pipeline_params.cpp
     test/test_plane_segmentation.cpp
     test/test_preprocessor.cpp
     test/test_registrar.cpp
+    test/test_segmentation_steps.cpp
     test/test_surface_segmentation.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} ${catkin_LIBRARIES})

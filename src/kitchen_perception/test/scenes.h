@@ -1,6 +1,7 @@
 // Synthetic scenes shared by the gtests.
 #pragma once
 
+#include "kitchen_perception/surface_segmentation.h"
 #include "kitchen_perception/synthetic_scene.h"
 
 namespace kitchen_perception
@@ -25,6 +26,26 @@ inline Cloud::Ptr toWorld(const Cloud& cloud, const SyntheticCamera& camera)
     if (isFinite(p))
       p.getVector3fMap() = camera.world_from_camera * p.getVector3fMap();
   return world;
+}
+
+/// An organized width x height cloud whose pixel (u, v) is `point_of(u, v)`.
+template <class PointOf>
+Cloud gridCloud(int width, int height, PointOf point_of)
+{
+  Cloud cloud(static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      cloud[static_cast<std::size_t>(v * width + u)].getVector3fMap() = point_of(u, v);
+  return cloud;
+}
+
+/// A level surface at height `z` (normal +z), a square of `size` m centred on (x, y).
+inline Surface levelSurface(float size, float x = 0.f, float y = 0.f, float z = 0.f)
+{
+  OrientedBox box;
+  box.center = Eigen::Vector3f(x, y, z);
+  box.dimensions = Eigen::Vector3f(size, size, 0.01f);
+  return Surface::fromBox(box);
 }
 }  // namespace test
 }  // namespace kitchen_perception

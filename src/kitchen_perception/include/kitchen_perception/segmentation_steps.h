@@ -196,7 +196,8 @@ std::vector<int> attachFragments(const std::vector<Part>& parts, const Boundarie
 Circle rimCircle(const Part& a, const Part& b, double max_radius);
 
 /// Both parts' footprints centred inside one circle through their top edges
-/// (only tried for footprints within 1 cm of each other: fits cost).
+/// (only tried for footprints whose bounding rectangles, rounded out to whole
+/// metres, lie within 1 cm of each other).
 bool rimAround(const Part& a, const Part& b, const ObjectSegmentationParams& params);
 
 /// Along the image line between two parts' mean pixels, the pixels show

@@ -139,10 +139,15 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
   // point lies behind (concave) or in front of (convex) the chord. Chord ends
   // must be kept candidates on the same surface patch.
   const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
-  const auto point = [&](int i) { return cloud[i].getVector3fMap(); };
-  const PixelMask& keep = candidates.keep;
-  const std::vector<float>& inverse_range = candidates.inverse_range;
-  PixelMask edge(cloud.size(), 0);
+  // Raw pointers in locals: a write through uint8_t may alias any memory, so
+  // after each one the vectors' data pointers would be loaded again.
+  const PointT* points = cloud.points.data();
+  const auto point = [&](int i) { return points[i].getVector3fMap(); };
+  const std::uint8_t* keep = candidates.keep.data();
+  const float* range = candidates.range.data();
+  const float* inverse_range = candidates.inverse_range.data();
+  PixelMask edge_mask(cloud.size(), 0);
+  std::uint8_t* edge = edge_mask.data();
   const int du[4] = { 1, 0, 1, 1 }, dv[4] = { 0, 1, 1, -1 };
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u)
@@ -150,7 +155,7 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
       const int i = v * width + u;
       if (!keep[i])
         continue;
-      const float r = candidates.range[i];
+      const float r = range[i];
       const int k = std::max(2, static_cast<int>(std::lround(params.concavity_scale * focal / r)));
       // Depth noise grows with the range: beyond 1 m the threshold grows with it.
       const float threshold = static_cast<float>(params.concavity_threshold) * std::max(1.f, r);
@@ -169,7 +174,7 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
         edge[i] = behind > threshold;
       }
     }
-  return edge;
+  return edge_mask;
 }
 
 std::vector<int> connectComponents(int width, int height, const PixelMask& keep, const PixelMask& edge,

@@ -264,6 +264,9 @@ Circle rimCircle(const Part& a, const Part& b, double max_radius)
 
 bool rimAround(const Part& a, const Part& b, const ObjectSegmentationParams& params)
 {
+  // cv::boundingRect rounds the rectangles out to whole metres, so this gate
+  // rarely skips a fit; exact rectangles change results (PCL's
+  // milk_cartoon_all_small_clorox.pcd gains an object), so it stays as it is.
   const cv::Rect2f ra = cv::boundingRect(a.hull), rb = cv::boundingRect(b.hull);
   const float gap = 0.01f;
   if ((cv::Rect2f(ra.x - gap, ra.y - gap, ra.width + 2 * gap, ra.height + 2 * gap) & rb).empty())

@@ -5,6 +5,8 @@
 #include "kitchen_perception/pcd_file.h"
 #include "tool_util.h"
 
+#include <kitchen_diagnostics/statistics.h>
+
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -89,11 +91,90 @@ struct Stats
   double mean, p95;
 };
 
-Stats stats(std::vector<double> ms)
+Stats stats(const std::vector<double>& ms)
 {
-  std::sort(ms.begin(), ms.end());
-  const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
-  return { mean, ms[std::min(ms.size() - 1, static_cast<std::size_t>(0.95 * ms.size()))] };
+  return { kitchen_diagnostics::mean(ms), kitchen_diagnostics::percentile(ms, 0.95) };
+}
+
+/// A volume of interest around the table in each frame's world frame (mOSD:
+/// z = 0 on the table; synthetic: the table top at 0.75 m), then --params.
+kp::PipelineParams benchParams(bool mosd, const kp::tools::Args& args)
+{
+  kp::PipelineParams params;
+  params.preprocessor.min_x = params.preprocessor.min_y = -1.0;
+  params.preprocessor.max_x = params.preprocessor.max_y = 1.0;
+  params.preprocessor.min_z = mosd ? -0.05 : 0.6;
+  params.preprocessor.max_z = mosd ? 0.6 : 1.3;
+  if (args.has("params"))
+    params.load(args.get("params"));
+  return params;
+}
+
+/// Wall and CPU milliseconds per stage and of all stages, one entry per timed frame.
+struct Timings
+{
+  std::array<std::vector<double>, kp::kStageCount> ms, cpu_ms;
+  std::vector<double> total, cpu_total;
+  std::size_t objects = 0;
+};
+
+/// Runs `repeats` frames (cycling through `frames`) after two warm-up frames.
+Timings timeFrames(const std::vector<Frame>& frames, const kp::PipelineParams& params, int repeats)
+{
+  Timings t;
+  kp::tools::Progress progress("bench_segmentation", static_cast<std::size_t>(repeats));
+  for (int k = -2; k < repeats; ++k)
+  {
+    const Frame& frame = frames[static_cast<std::size_t>(k + 2) % frames.size()];
+    kp::Pipeline pipeline(params);
+    pipeline.registrar().setInitialTransform(frame.world_from_camera);
+    const kp::PipelineResult result = pipeline.run(frame.camera_cloud);
+    if (k < 0)
+      continue;
+    t.objects += result.objects.size();
+    double sum = 0.0, cpu_sum = 0.0;
+    for (int s = 0; s < kp::kStageCount; ++s)
+    {
+      t.ms[s].push_back(result.milliseconds[s]);
+      t.cpu_ms[s].push_back(result.cpu_milliseconds[s]);
+      sum += result.milliseconds[s];
+      cpu_sum += result.cpu_milliseconds[s];
+    }
+    t.total.push_back(sum);
+    t.cpu_total.push_back(cpu_sum);
+    if (k % 10 == 9 || k + 1 == repeats)
+      progress.update(static_cast<std::size_t>(k + 1), "");
+  }
+  progress.finish();
+  return t;
+}
+
+/// The table on stdout and the same figures as JSON.
+std::string report(const Timings& t, const std::string& source, const kp::Cloud& first_frame, int repeats)
+{
+  std::ostringstream json;
+  kp::tools::Json j(json);
+  j.beginObject().key("source").value(source);
+  j.key("width").value(static_cast<int>(first_frame.width));
+  j.key("height").value(static_cast<int>(first_frame.height));
+  j.key("frames").value(repeats).key("mean_objects").value(static_cast<double>(t.objects) / repeats);
+  // Wall time is what a frame waits; CPU time is what it costs the core,
+  // unaffected by other processes on a shared machine.
+  const auto row = [&](const char* name, const std::vector<double>& wall, const std::vector<double>& cpu,
+                       double thesis) {
+    const Stats w = stats(wall), c = stats(cpu);
+    j.key(name).beginObject().key("mean_ms").value(w.mean).key("p95_ms").value(w.p95);
+    j.key("cpu_mean_ms").value(c.mean).key("cpu_p95_ms").value(c.p95).key("thesis_ms").value(thesis).endObject();
+    std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %11.0f\n", name, w.mean, w.p95, c.mean, c.p95, thesis);
+  };
+  std::printf("%-22s %9s %9s %9s %9s %11s\n", "stage", "mean ms", "p95 ms", "cpu mean", "cpu p95", "thesis ms");
+  j.key("stages").beginObject();
+  for (int s = 0; s < kp::kStageCount; ++s)
+    row(kp::kStageNames[s], t.ms[s], t.cpu_ms[s], kThesisMs[s]);
+  j.endObject();
+  row("total", t.total, t.cpu_total, std::accumulate(std::begin(kThesisMs), std::end(kThesisMs), 0.0));
+  j.endObject();
+  return json.str();
 }
 }  // namespace
 
@@ -113,68 +194,11 @@ int main(int argc, char** argv)
     const std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
     if (frames.empty())
       throw std::runtime_error("no frames");
-    // A volume of interest around the table in each frame's world frame
-    // (mOSD: z = 0 on the table; synthetic: the table top at 0.75 m).
-    kp::PipelineParams params;
-    params.preprocessor.min_x = params.preprocessor.min_y = -1.0;
-    params.preprocessor.max_x = params.preprocessor.max_y = 1.0;
-    params.preprocessor.min_z = mosd ? -0.05 : 0.6;
-    params.preprocessor.max_z = mosd ? 0.6 : 1.3;
-    if (args.has("params"))
-      params.load(args.get("params"));
-
-    std::array<std::vector<double>, kp::kStageCount> ms, cpu_ms;
-    std::vector<double> total, cpu_total;
-    std::size_t objects = 0;
-    kp::tools::Progress progress("bench_segmentation", static_cast<std::size_t>(repeats));
-    for (int k = -2; k < repeats; ++k)  // two warm-up frames
-    {
-      const Frame& frame = frames[static_cast<std::size_t>(k + 2) % frames.size()];
-      kp::Pipeline pipeline(params);
-      pipeline.registrar().setInitialTransform(frame.world_from_camera);
-      const kp::PipelineResult result = pipeline.run(frame.camera_cloud);
-      if (k < 0)
-        continue;
-      objects += result.objects.size();
-      double sum = 0.0, cpu_sum = 0.0;
-      for (int s = 0; s < kp::kStageCount; ++s)
-      {
-        ms[s].push_back(result.milliseconds[s]);
-        cpu_ms[s].push_back(result.cpu_milliseconds[s]);
-        sum += result.milliseconds[s];
-        cpu_sum += result.cpu_milliseconds[s];
-      }
-      total.push_back(sum);
-      cpu_total.push_back(cpu_sum);
-      if (k % 10 == 9 || k + 1 == repeats)
-        progress.update(static_cast<std::size_t>(k + 1), "");
-    }
-    progress.finish();
-
-    std::ostringstream json;
-    kp::tools::Json j(json);
-    j.beginObject().key("source").value(mosd ? "mosd " + args.get("mosd") : std::string("synthetic"));
-    j.key("width").value(static_cast<int>(frames[0].camera_cloud->width));
-    j.key("height").value(static_cast<int>(frames[0].camera_cloud->height));
-    j.key("frames").value(repeats).key("mean_objects").value(static_cast<double>(objects) / repeats);
-    // Wall time is what a frame waits; CPU time is what it costs the core,
-    // unaffected by other processes on a shared machine.
-    const auto report = [&](const char* name, const std::vector<double>& wall, const std::vector<double>& cpu,
-                            double thesis) {
-      const Stats w = stats(wall), c = stats(cpu);
-      j.key(name).beginObject().key("mean_ms").value(w.mean).key("p95_ms").value(w.p95);
-      j.key("cpu_mean_ms").value(c.mean).key("cpu_p95_ms").value(c.p95).key("thesis_ms").value(thesis).endObject();
-      std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %11.0f\n", name, w.mean, w.p95, c.mean, c.p95, thesis);
-    };
-    std::printf("%-22s %9s %9s %9s %9s %11s\n", "stage", "mean ms", "p95 ms", "cpu mean", "cpu p95", "thesis ms");
-    j.key("stages").beginObject();
-    for (int s = 0; s < kp::kStageCount; ++s)
-      report(kp::kStageNames[s], ms[s], cpu_ms[s], kThesisMs[s]);
-    j.endObject();
-    report("total", total, cpu_total, std::accumulate(std::begin(kThesisMs), std::end(kThesisMs), 0.0));
-    j.endObject();
+    const Timings timings = timeFrames(frames, benchParams(mosd, args), repeats);
+    const std::string json =
+        report(timings, mosd ? "mosd " + args.get("mosd") : std::string("synthetic"), *frames[0].camera_cloud, repeats);
     if (args.has("json"))
-      std::ofstream(args.get("json")) << json.str() << "\n";
+      std::ofstream(args.get("json")) << json << "\n";
     return 0;
   }
   catch (const std::exception& e)

@@ -94,6 +94,81 @@ void writeCounts(kp::tools::Json& j, const Counts& c)
   j.key("recall").value(c.recall());
   j.key("mean_matched_iou").value(c.matched_gt ? c.iou_sum / c.matched_gt : 0.0);
 }
+
+/// The scene numbers N of the learnN.pcd files of an mOSD folder, from 0 up to the first missing one.
+std::vector<int> sceneNumbers(const fs::path& dir)
+{
+  std::vector<int> numbers;
+  for (int n = 0; fs::exists(dir / ("learn" + std::to_string(n) + ".pcd")); ++n)
+    numbers.push_back(n);
+  if (numbers.empty())
+    throw std::runtime_error(dir.string() + ": no learnN.pcd files");
+  return numbers;
+}
+
+/// Segments scene `n` and scores it; writes its overlay into `png_dir` unless empty.
+Scene evaluateScene(const fs::path& dir, int n, const kp::PipelineParams& params, double threshold,
+                    const std::string& png_dir)
+{
+  const std::string name = "learn" + std::to_string(n);
+  std::vector<uint32_t> labels;
+  const kp::Cloud::Ptr cloud = kp::loadPcd((dir / (name + ".pcd")).string(), &labels);
+  if (labels.size() != cloud->size())
+    throw std::runtime_error(name + ".pcd has no label field");
+  kp::Pipeline pipeline(params);
+  const kp::PipelineResult result = pipeline.run(cloud);
+  if (!png_dir.empty())
+    cv::imwrite((fs::path(png_dir) / (name + ".png")).string(), kp::tools::overlayObjects(*cloud, result.objects));
+  return Scene{ n, score(labels, result.objects, threshold), result.milliseconds };
+}
+
+/// Per group of kGroups, its counts in the JSON and a row of the table on stdout.
+void reportGroups(kp::tools::Json& j, const std::vector<Scene>& scenes)
+{
+  for (const Group& g : kGroups)
+  {
+    Counts c;
+    int count = 0;
+    for (const Scene& s : scenes)
+      if (s.number >= g.first && s.number <= g.last)
+      {
+        c.add(s.counts);
+        ++count;
+      }
+    j.key(g.name).beginObject().key("scenes").value(count);
+    writeCounts(j, c);
+    j.endObject();
+    std::printf("%-10s %7d %3d %5d %9.1f%% %6.1f%%\n", g.name, count, c.ground_truth, c.predicted,
+                100 * c.precision(), 100 * c.recall());
+  }
+}
+
+/// The table on stdout and the same figures, per scene too, as JSON.
+std::string report(const fs::path& dir, double threshold, const std::vector<Scene>& scenes, const Counts& total)
+{
+  std::ostringstream json;
+  kp::tools::Json j(json);
+  j.beginObject().key("dataset").value(dir.string()).key("iou_threshold").value(threshold);
+  j.key("overall").beginObject();
+  writeCounts(j, total);
+  j.endObject().key("groups").beginObject();
+  std::cout << "group       scenes  gt  pred  precision  recall\n";
+  reportGroups(j, scenes);
+  std::printf("%-10s %7zu %3d %5d %9.1f%% %6.1f%%\n", "overall", scenes.size(), total.ground_truth,
+              total.predicted, 100 * total.precision(), 100 * total.recall());
+  j.endObject().key("scenes").beginArray();
+  for (const Scene& s : scenes)
+  {
+    j.beginObject().key("name").value("learn" + std::to_string(s.number));
+    writeCounts(j, s.counts);
+    j.key("ms").beginObject();
+    for (int k = 0; k < kp::kStageCount; ++k)
+      j.key(kp::kStageNames[k]).value(s.ms[k]);
+    j.endObject().endObject();
+  }
+  j.endArray().endObject();
+  return json.str();
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -111,76 +186,25 @@ int main(int argc, char** argv)
     kp::PipelineParams params = kp::PipelineParams::sensorFrame();
     if (args.has("params"))
       params.load(args.get("params"));
-    if (args.has("png-dir"))
-      fs::create_directories(args.get("png-dir"));
+    const std::string png_dir = args.get("png-dir");
+    if (!png_dir.empty())
+      fs::create_directories(png_dir);
 
-    std::vector<int> numbers;
-    for (int n = 0; fs::exists(dir / ("learn" + std::to_string(n) + ".pcd")); ++n)
-      numbers.push_back(n);
-    if (numbers.empty())
-      throw std::runtime_error(dir.string() + ": no learnN.pcd files");
-
+    const std::vector<int> numbers = sceneNumbers(dir);
     std::vector<Scene> scenes;
     Counts total;
     kp::tools::Progress progress("evaluate_segmentation", numbers.size());
     for (int n : numbers)
     {
-      const std::string name = "learn" + std::to_string(n);
-      std::vector<uint32_t> labels;
-      const kp::Cloud::Ptr cloud = kp::loadPcd((dir / (name + ".pcd")).string(), &labels);
-      if (labels.size() != cloud->size())
-        throw std::runtime_error(name + ".pcd has no label field");
-      kp::Pipeline pipeline(params);
-      const kp::PipelineResult result = pipeline.run(cloud);
-      Scene scene{ n, score(labels, result.objects, threshold), result.milliseconds };
-      total.add(scene.counts);
-      scenes.push_back(scene);
-      if (args.has("png-dir"))
-        cv::imwrite((fs::path(args.get("png-dir")) / (name + ".png")).string(),
-                    kp::tools::overlayObjects(*cloud, result.objects));
-      progress.update(scenes.size(), name + " P=" + std::to_string(total.precision()).substr(0, 5) +
+      scenes.push_back(evaluateScene(dir, n, params, threshold, png_dir));
+      total.add(scenes.back().counts);
+      progress.update(scenes.size(), "learn" + std::to_string(n) + " P=" + std::to_string(total.precision()).substr(0, 5) +
                                          " R=" + std::to_string(total.recall()).substr(0, 5));
     }
     progress.finish();
-
-    std::ostringstream json;
-    kp::tools::Json j(json);
-    j.beginObject().key("dataset").value(dir.string()).key("iou_threshold").value(threshold);
-    j.key("overall").beginObject();
-    writeCounts(j, total);
-    j.endObject().key("groups").beginObject();
-    std::cout << "group       scenes  gt  pred  precision  recall\n";
-    for (const Group& g : kGroups)
-    {
-      Counts c;
-      int count = 0;
-      for (const Scene& s : scenes)
-        if (s.number >= g.first && s.number <= g.last)
-        {
-          c.add(s.counts);
-          ++count;
-        }
-      j.key(g.name).beginObject().key("scenes").value(count);
-      writeCounts(j, c);
-      j.endObject();
-      std::printf("%-10s %7d %3d %5d %9.1f%% %6.1f%%\n", g.name, count, c.ground_truth, c.predicted,
-                  100 * c.precision(), 100 * c.recall());
-    }
-    std::printf("%-10s %7zu %3d %5d %9.1f%% %6.1f%%\n", "overall", scenes.size(), total.ground_truth,
-                total.predicted, 100 * total.precision(), 100 * total.recall());
-    j.endObject().key("scenes").beginArray();
-    for (const Scene& s : scenes)
-    {
-      j.beginObject().key("name").value("learn" + std::to_string(s.number));
-      writeCounts(j, s.counts);
-      j.key("ms").beginObject();
-      for (int k = 0; k < kp::kStageCount; ++k)
-        j.key(kp::kStageNames[k]).value(s.ms[k]);
-      j.endObject().endObject();
-    }
-    j.endArray().endObject();
+    const std::string json = report(dir, threshold, scenes, total);
     if (args.has("json"))
-      std::ofstream(args.get("json")) << json.str() << "\n";
+      std::ofstream(args.get("json")) << json << "\n";
     return 0;
   }
   catch (const std::exception& e)
