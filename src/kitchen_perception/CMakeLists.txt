@@ -50,6 +50,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 # ROS-free library: one class per stage (include/kitchen_perception/*.h).
 add_library(${PROJECT_NAME}
   src/lib/geometry.cpp
+  src/lib/grid_projection.cpp
   src/lib/object_box.cpp
   src/lib/object_segmentation.cpp
   src/lib/part_merging.cpp
@@ -75,7 +76,7 @@ add_dependencies(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_gencfg ${catkin_EXPORT
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME} ${catkin_LIBRARIES})
 
 # Command-line tools; all but capture_ground_truth need no ROS master.
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_util.cpp)
+add_library(${PROJECT_NAME}_tools STATIC src/tools/cloud_overlay.cpp src/tools/tool_util.cpp)
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 set(TOOLS bench_segmentation capture_ground_truth evaluate_segmentation segment_pcd)
 foreach(tool ${TOOLS})
@@ -99,6 +100,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/main.cpp
     test/test_config_mapping.cpp
+    test/test_grid_projection.cpp
     test/test_object_segmentation.cpp
     test/test_part_merging.cpp
     test/test_pipeline_params.cpp

@@ -123,9 +123,9 @@ def test_the_valid_files_are_accepted(tmp_path):
 
 
 def test_the_ground_truth_clouds_load():
-    """The site's binary_compressed clouds pass the loader (unorganized: segment_pcd stops after it)."""
+    """The site's binary_compressed clouds pass the loader and, unorganized, are segmented."""
     result = segment_pcd(GROUND_TRUTH, "--json", os.devnull)
-    assert GROUND_TRUTH not in result.stderr and "organized" in result.stderr, result.stderr
+    assert result.returncode == 0 and GROUND_TRUTH not in result.stderr, result.stderr
 
 
 CASES = [("params",) + c for c in PARAMS_CASES] + [("pcd",) + c for c in PCD_CASES]

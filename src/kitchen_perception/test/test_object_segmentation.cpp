@@ -141,11 +141,21 @@ TEST_F(ObjectSegmentationTest, EmptyTableHasNoObjects)
   EXPECT_TRUE(segment().empty());
 }
 
-TEST(ObjectSegmentationInput, RejectsAnUnorganizedCloud)
+// Unorganized clouds are projected onto a pixel grid (test_grid_projection.cpp).
+TEST(ObjectSegmentationInput, AcceptsAnUnorganizedCloud)
 {
   Cloud cloud;
   cloud.push_back(PointT(0.f, 0.f, 1.f));
   cloud.push_back(PointT(0.f, 1.f, 1.f));
+  std::vector<Object> objects;
+  EXPECT_NO_THROW(objects = ObjectSegmentation().segment(cloud, {}, Eigen::Vector3f::Zero()));
+  EXPECT_TRUE(objects.empty());
+}
+
+TEST(ObjectSegmentationInput, RejectsAnAllNaNUnorganizedCloud)
+{
+  Cloud cloud;
+  cloud.push_back(PointT(std::numeric_limits<float>::quiet_NaN(), 0.f, 1.f));
   EXPECT_THROW(ObjectSegmentation().segment(cloud, {}, Eigen::Vector3f::Zero()), InputError);
 }
 

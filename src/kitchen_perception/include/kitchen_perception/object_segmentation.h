@@ -48,7 +48,8 @@ struct ObjectSegmentationParams
 };
 
 /// One object: its box (z along the surface normal), the centroid of its
-/// points and their indices into the organized cloud (row * width + column).
+/// points and their indices into the segmented cloud (row * width + column
+/// for an organized one), in increasing order.
 struct Object
 {
   OrientedBox box;
@@ -91,11 +92,25 @@ public:
   void setParams(const ObjectSegmentationParams& params) { params_ = params; }
 
   /// `viewpoint` is the camera position in the cloud's frame (it orients the
-  /// normals). Throws InputError unless the cloud is organized and usable.
+  /// normals). An unorganized cloud is segmented as the pose overload does
+  /// for a sensor at the viewpoint with the cloud frame's axes. Throws
+  /// InputError unless the cloud is usable.
   std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const Eigen::Vector3f& viewpoint) const;
 
+  /// `sensor_pose` is the camera's optical frame in the cloud's frame. An
+  /// unorganized cloud is first laid out on the pixel grid of a camera
+  /// (GridProjection): the sensor's when the points lie in front of it
+  /// (seenFrom), else one at its position looking at the points' centroid,
+  /// the image's up along the first surface's normal. The indices still
+  /// refer to the input's points.
+  std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                              const Eigen::Isometry3f& sensor_pose) const;
+
 private:
+  std::vector<Object> segmentOrganized(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                       const Eigen::Vector3f& viewpoint) const;
+
   ObjectSegmentationParams params_;
 };
 

@@ -64,15 +64,20 @@ public:
   /// initial transform is set).
   Registrar& registrar() { return registrar_; }
 
-  /// Runs every stage on one camera-frame cloud. Throws InputError.
+  /// Runs every stage on one camera-frame cloud. An unorganized cloud with
+  /// no pose (identity) is seen from viewpointAbove the plane stage's up axis,
+  /// or from viewpointOf without one (grid_projection.h). Throws InputError.
   PipelineResult run(const Cloud::ConstPtr& camera_cloud);
 
 private:
+  Eigen::Isometry3f sensorPose(const Cloud& camera_cloud, const PipelineResult& result) const;
+
   Registrar registrar_;
   Preprocessor preprocessor_;
   PlaneSegmentation plane_;
   SurfaceSegmentation surface_;
   ObjectSegmentation object_;
+  Eigen::Vector3f up_axis_;  ///< of the plane stage; zero in a sensor frame
 };
 
 }  // namespace kitchen_perception

@@ -1,9 +1,11 @@
 // Steps 1-4 of the object segmentation on the pixel grid, and the stage that
 // chains every step (segmentation_steps.h).
 #include "kitchen_perception/object_segmentation.h"
+#include "kitchen_perception/grid_projection.h"
 #include "kitchen_perception/segmentation_steps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <numeric>
 
@@ -247,6 +249,39 @@ Segments numberSegments(const std::vector<int>& component)
 
 std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                                                 const Eigen::Vector3f& viewpoint) const
+{
+  return segment(cloud, surfaces, Eigen::Isometry3f(Eigen::Translation3f(viewpoint)));
+}
+
+std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                                const Eigen::Isometry3f& sensor_pose) const
+{
+  const Eigen::Vector3f viewpoint = sensor_pose.translation();
+  if (cloud.height > 1 || cloud.empty())
+    return segmentOrganized(cloud, surfaces, viewpoint);
+  requireUsable(cloud, "ObjectSegmentation", 1);
+  const Eigen::Vector3f up = surfaces.empty() ? Eigen::Vector3f::UnitZ() : surfaces.front().normal();
+  const GridProjection projection(cloud, fitPinhole(cloud, projectionPose(cloud, sensor_pose, up)));
+  // min_points counts input points: a grid holding fewer has as many fewer pixels.
+  ObjectSegmentationParams on_grid = params_;
+  on_grid.min_points = static_cast<int>(std::ceil(params_.min_points * projection.heldFraction()));
+  std::vector<Object> objects = ObjectSegmentation(on_grid).segmentOrganized(projection.grid(), surfaces, viewpoint);
+  std::vector<std::vector<int>> pixels;
+  for (Object& object : objects)
+    pixels.push_back(std::move(object.indices));
+  std::vector<std::vector<int>> indices = projection.toInput(pixels, static_cast<float>(params_.distance_tol));
+  std::vector<Object> kept;
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    if (static_cast<int>(indices[k].size()) >= params_.min_points)
+    {
+      objects[k].indices = std::move(indices[k]);
+      kept.push_back(std::move(objects[k]));
+    }
+  return kept;
+}
+
+std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                                         const Eigen::Vector3f& viewpoint) const
 {
   namespace steps = segmentation_steps;
   requireOrganized(cloud, "ObjectSegmentation", 1);

@@ -1,4 +1,5 @@
 #include "kitchen_perception/pipeline.h"
+#include "kitchen_perception/grid_projection.h"
 
 #include <opencv2/core.hpp>
 
@@ -149,12 +150,26 @@ void PipelineParams::load(const std::string& path)
   readSection(root, path, "object_segmentation", object);
 }
 
+Eigen::Isometry3f Pipeline::sensorPose(const Cloud& camera_cloud, const PipelineResult& result) const
+{
+  if (camera_cloud.height > 1 || !result.world_from_camera.matrix().isIdentity())
+    return result.world_from_camera;
+  // An unorganized cloud of unknown pose: with an up axis it is in a world
+  // frame, without one it may be in its sensor's.
+  const Eigen::Vector3f up(up_axis_.x(), up_axis_.y(), up_axis_.z());
+  const Eigen::Vector3f viewpoint =
+      up.isZero() ? viewpointOf(*result.clouds.cut) : viewpointAbove(*result.clouds.cut, up);
+  return Eigen::Isometry3f(Eigen::Translation3f(viewpoint));
+}
+
 Pipeline::Pipeline(const PipelineParams& params)
   : registrar_(params.registrar)
   , preprocessor_(params.preprocessor)
   , plane_(params.plane)
   , surface_(params.surface)
   , object_(params.object)
+  , up_axis_(static_cast<float>(params.plane.up_x), static_cast<float>(params.plane.up_y),
+             static_cast<float>(params.plane.up_z))
 {
 }
 
@@ -164,9 +179,10 @@ PipelineResult Pipeline::run(const Cloud::ConstPtr& camera_cloud)
   const StageTimer calibration;
   result.world_from_camera = registrar_.registerCloud(*camera_cloud);
   result.clouds = preprocessor_.process(camera_cloud, result.world_from_camera);
+  const Eigen::Isometry3f sensor_pose = sensorPose(*camera_cloud, result);
+  const Eigen::Vector3f viewpoint = sensor_pose.translation();
   calibration.stop(result, kCalibration);
 
-  const Eigen::Vector3f viewpoint = result.world_from_camera.translation();
   const StageTimer planes;
   result.planes = plane_.segment(result.clouds.subsampled, viewpoint);
   planes.stop(result, kPlaneSegmentation);
@@ -179,7 +195,7 @@ PipelineResult Pipeline::run(const Cloud::ConstPtr& camera_cloud)
   surfaces.stop(result, kSurfaceSegmentation);
 
   const StageTimer objects;
-  result.objects = object_.segment(*result.clouds.cut, result.surfaces, viewpoint);
+  result.objects = object_.segment(*result.clouds.cut, result.surfaces, sensor_pose);
   objects.stop(result, kObjectSegmentation);
   return result;
 }

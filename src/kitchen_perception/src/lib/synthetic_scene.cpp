@@ -1,4 +1,5 @@
 #include "kitchen_perception/synthetic_scene.h"
+#include "kitchen_perception/grid_projection.h"
 
 #include <limits>
 #include <random>
@@ -61,11 +62,7 @@ float hitCylinder(const SyntheticCylinder& c, const Eigen::Vector3f& origin, con
 SyntheticCamera SyntheticCamera::lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target)
 {
   SyntheticCamera camera;
-  const Eigen::Vector3f z = (target - eye).normalized();
-  const Eigen::Vector3f x = z.cross(Eigen::Vector3f::UnitZ()).normalized();  // image right
-  const Eigen::Vector3f y = z.cross(x);                                      // image down
-  camera.world_from_camera.linear() << x, y, z;
-  camera.world_from_camera.translation() = eye;
+  camera.world_from_camera = PinholeCamera::lookingAt(eye, target, Eigen::Vector3f::UnitZ());
   return camera;
 }
 

@@ -22,10 +22,11 @@ namespace fs = std::filesystem;
 namespace
 {
 const char* kUsage =
-    "usage: bench_segmentation [--json OUT] [--mosd DIR] [--frames N] [--params YAML]\n"
+    "usage: bench_segmentation [--json OUT] [--mosd DIR] [--frames N] [--params YAML] [--unorganized]\n"
     "  Times calibration (kept transform + crop + voxel grid), plane, surface and object\n"
     "  segmentation per 512x424 frame on one core: synthetic tabletop scenes by default,\n"
-    "  or the mOSD scenes cropped to their central 512x424 pixels.";
+    "  or the mOSD scenes cropped to their central 512x424 pixels; --unorganized: each\n"
+    "  frame's finite points only, as an unorganized cloud (the pose still known).";
 
 // Thesis Table 14.2, average time per step (ms).
 const double kThesisMs[kp::kStageCount] = { 253, 256, 264, 368 };
@@ -96,6 +97,20 @@ Stats stats(const std::vector<double>& ms)
   return { kitchen_diagnostics::mean(ms), kitchen_diagnostics::percentile(ms, 0.95) };
 }
 
+/// The frames' finite points only, unorganized (height 1), in the same order.
+std::vector<Frame> unorganized(std::vector<Frame> frames)
+{
+  for (Frame& frame : frames)
+  {
+    kp::Cloud::Ptr points(new kp::Cloud);
+    for (const kp::PointT& p : frame.camera_cloud->points)
+      if (kp::isFinite(p))
+        points->push_back(p);
+    frame.camera_cloud = points;
+  }
+  return frames;
+}
+
 /// A volume of interest around the table in each frame's world frame (mOSD:
 /// z = 0 on the table; synthetic: the table top at 0.75 m), then --params.
 kp::PipelineParams benchParams(bool mosd, const kp::tools::Args& args)
@@ -115,7 +130,7 @@ struct Timings
 {
   std::array<std::vector<double>, kp::kStageCount> ms, cpu_ms;
   std::vector<double> total, cpu_total;
-  std::size_t objects = 0;
+  std::size_t objects = 0, points = 0;
 };
 
 /// Runs `repeats` frames (cycling through `frames`) after two warm-up frames.
@@ -132,6 +147,7 @@ Timings timeFrames(const std::vector<Frame>& frames, const kp::PipelineParams& p
     if (k < 0)
       continue;
     t.objects += result.objects.size();
+    t.points += frame.camera_cloud->size();
     double sum = 0.0, cpu_sum = 0.0;
     for (int s = 0; s < kp::kStageCount; ++s)
     {
@@ -158,6 +174,8 @@ std::string report(const Timings& t, const std::string& source, const kp::Cloud&
   j.key("width").value(static_cast<int>(first_frame.width));
   j.key("height").value(static_cast<int>(first_frame.height));
   j.key("frames").value(repeats).key("mean_objects").value(static_cast<double>(t.objects) / repeats);
+  j.key("mean_points").value(static_cast<double>(t.points) / repeats);
+  std::printf("%s, %.0f points per frame on average\n", source.c_str(), static_cast<double>(t.points) / repeats);
   // Wall time is what a frame waits; CPU time is what it costs the core,
   // unaffected by other processes on a shared machine.
   const auto row = [&](const char* name, const std::vector<double>& wall, const std::vector<double>& cpu,
@@ -182,7 +200,7 @@ int main(int argc, char** argv)
 {
   try
   {
-    const kp::tools::Args args(argc, argv, { "help" });
+    const kp::tools::Args args(argc, argv, { "help", "unorganized" });
     if (args.has("help"))
     {
       std::cerr << kUsage << "\n";
@@ -191,12 +209,15 @@ int main(int argc, char** argv)
     cv::setNumThreads(1);  // one core, as on the robot's shared machine
     const int repeats = std::stoi(args.get("frames", "200"));
     const bool mosd = args.has("mosd");
-    const std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
+    std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
+    if (args.has("unorganized"))
+      frames = unorganized(std::move(frames));
     if (frames.empty())
       throw std::runtime_error("no frames");
     const Timings timings = timeFrames(frames, benchParams(mosd, args), repeats);
-    const std::string json =
-        report(timings, mosd ? "mosd " + args.get("mosd") : std::string("synthetic"), *frames[0].camera_cloud, repeats);
+    const std::string source = (mosd ? "mosd " + args.get("mosd") : std::string("synthetic")) +
+                               (args.has("unorganized") ? " unorganized" : "");
+    const std::string json = report(timings, source, *frames[0].camera_cloud, repeats);
     if (args.has("json"))
       std::ofstream(args.get("json")) << json << "\n";
     return 0;

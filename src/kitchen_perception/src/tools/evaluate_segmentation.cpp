@@ -1,11 +1,14 @@
 // evaluate_segmentation: object-level precision and recall (point-set IoU)
-// of the segmentation on the labelled mOSD scenes.
+// of the segmentation on a folder of labelled mOSD-format scenes.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/pcd_file.h"
+#include "cloud_overlay.h"
 #include "tool_util.h"
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,21 +21,29 @@ namespace
 {
 const char* kUsage =
     "usage: evaluate_segmentation --mosd DIR [--json OUT] [--params YAML] [--iou 0.5] [--png-dir DIR]\n"
-    "  Segments every learnN.pcd of an mOSD folder with no world transform and matches\n"
-    "  the objects to the labels (object id = label / 10 for labels >= 20) by point-set IoU.";
+    "  Segments every .pcd file of a folder of mOSD-format scenes (a uint32 label field;\n"
+    "  organized or not) with no world transform and matches the objects to the labels\n"
+    "  (object id = label / 10 for labels >= 20) by point-set IoU. Scenes named learnN or\n"
+    "  testN are also counted in mOSD's groups.";
 
+/// A group of mOSD's scenes (README_mOSD.md): `set`N for N in first..last.
 struct Group
 {
+  const char* set;
   const char* name;
   int first, last;
 };
-// The mOSD learn set's categories (README_mOSD.md).
-const Group kGroups[] = { { "boxes", 0, 16 }, { "stacked", 17, 24 }, { "occluded", 25, 32 }, { "cylinders", 33, 44 } };
+const Group kGroups[] = { { "learn", "boxes", 0, 16 },     { "learn", "stacked", 17, 24 },
+                          { "learn", "occluded", 25, 32 }, { "learn", "cylinders", 33, 44 },
+                          { "test", "boxes", 0, 15 },      { "test", "stacked", 16, 23 },
+                          { "test", "occluded", 24, 30 },  { "test", "cylinders", 31, 42 },
+                          { "test", "mixed", 43, 54 },     { "test", "complex", 55, 65 } };
 
 struct Counts
 {
   int ground_truth = 0, predicted = 0, matched_gt = 0, matched_pred = 0;
-  double iou_sum = 0.0;
+  double iou_sum = 0.0;       ///< over matched ground-truth objects
+  double best_iou_sum = 0.0;  ///< over all ground-truth objects, 0 for one no prediction overlaps
   void add(const Counts& o)
   {
     ground_truth += o.ground_truth;
@@ -40,6 +51,7 @@ struct Counts
     matched_gt += o.matched_gt;
     matched_pred += o.matched_pred;
     iou_sum += o.iou_sum;
+    best_iou_sum += o.best_iou_sum;
   }
   double precision() const { return predicted ? static_cast<double>(matched_pred) / predicted : 1.0; }
   double recall() const { return ground_truth ? static_cast<double>(matched_gt) / ground_truth : 1.0; }
@@ -47,9 +59,12 @@ struct Counts
 
 struct Scene
 {
-  int number;
+  std::string name;  ///< file name without .pcd
+  std::string set;   ///< "learn" or "test" for mOSD's names, else empty
+  int number = -1;   ///< N of learnN / testN
+  std::size_t width = 0, height = 0;
   Counts counts;
-  std::array<double, kp::kStageCount> ms;
+  std::array<double, kp::kStageCount> ms{};
 };
 
 /// Matches predictions to ground-truth objects at IoU >= threshold.
@@ -79,11 +94,14 @@ Counts score(const std::vector<uint32_t>& labels, const std::vector<kp::Object>&
     c.matched_pred += best >= threshold;
   }
   for (const auto& [id, iou] : best_for_gt)
+  {
+    c.best_iou_sum += iou;
     if (iou >= threshold)
     {
       ++c.matched_gt;
       c.iou_sum += iou;
     }
+  }
   return c;
 }
 
@@ -93,53 +111,90 @@ void writeCounts(kp::tools::Json& j, const Counts& c)
   j.key("true_positives").value(c.matched_gt).key("precision").value(c.precision());
   j.key("recall").value(c.recall());
   j.key("mean_matched_iou").value(c.matched_gt ? c.iou_sum / c.matched_gt : 0.0);
+  j.key("mean_best_iou").value(c.ground_truth ? c.best_iou_sum / c.ground_truth : 0.0);
 }
 
-/// The scene numbers N of the learnN.pcd files of an mOSD folder, from 0 up to the first missing one.
-std::vector<int> sceneNumbers(const fs::path& dir)
+/// A scene named by its file: mOSD's set and number for learnN and testN.
+Scene sceneNamed(const fs::path& file)
 {
-  std::vector<int> numbers;
-  for (int n = 0; fs::exists(dir / ("learn" + std::to_string(n) + ".pcd")); ++n)
-    numbers.push_back(n);
-  if (numbers.empty())
-    throw std::runtime_error(dir.string() + ": no learnN.pcd files");
-  return numbers;
+  Scene scene;
+  scene.name = file.stem().string();
+  for (const char* set : { "learn", "test" })
+  {
+    const std::string digits = scene.name.substr(std::min(scene.name.size(), std::string(set).size()));
+    if (scene.name.rfind(set, 0) == 0 && !digits.empty() && digits.size() < 6 &&
+        std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); }))
+    {
+      scene.set = set;
+      scene.number = std::stoi(digits);
+    }
+  }
+  return scene;
 }
 
-/// Segments scene `n` and scores it; writes its overlay into `png_dir` unless empty.
-Scene evaluateScene(const fs::path& dir, int n, const kp::PipelineParams& params, double threshold,
-                    const std::string& png_dir)
+/// The .pcd files of a folder as scenes, mOSD's in the order of their numbers, the others by name.
+std::vector<Scene> scenesIn(const fs::path& dir)
 {
-  const std::string name = "learn" + std::to_string(n);
+  if (!fs::is_directory(dir))
+    throw std::runtime_error(dir.string() + ": not a folder");
+  std::vector<Scene> scenes;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".pcd")
+      scenes.push_back(sceneNamed(entry.path()));
+  if (scenes.empty())
+    throw std::runtime_error(dir.string() + ": no .pcd files");
+  std::sort(scenes.begin(), scenes.end(), [](const Scene& a, const Scene& b) {
+    return std::tie(a.set, a.number, a.name) < std::tie(b.set, b.number, b.name);
+  });
+  return scenes;
+}
+
+/// Segments a scene and scores it; writes its overlay into `png_dir` unless empty.
+void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double threshold, const std::string& png_dir,
+                   Scene& scene)
+{
+  const std::string file = scene.name + ".pcd";
   std::vector<uint32_t> labels;
-  const kp::Cloud::Ptr cloud = kp::loadPcd((dir / (name + ".pcd")).string(), &labels);
+  const kp::Cloud::Ptr cloud = kp::loadPcd((dir / file).string(), &labels);
   if (labels.size() != cloud->size())
-    throw std::runtime_error(name + ".pcd has no label field");
+    throw std::runtime_error(file + " has no label field");
   kp::Pipeline pipeline(params);
   const kp::PipelineResult result = pipeline.run(cloud);
+  scene.width = cloud->width;
+  scene.height = cloud->height;
+  scene.counts = score(labels, result.objects, threshold);
+  scene.ms = result.milliseconds;
   if (!png_dir.empty())
-    cv::imwrite((fs::path(png_dir) / (name + ".png")).string(), kp::tools::overlayObjects(*cloud, result.objects));
-  return Scene{ n, score(labels, result.objects, threshold), result.milliseconds };
+    cv::imwrite((fs::path(png_dir) / (scene.name + ".png")).string(), kp::tools::overlayAnyCloud(*cloud, result.objects));
 }
 
-/// Per group of kGroups, its counts in the JSON and a row of the table on stdout.
+void printRow(const std::string& name, std::size_t scenes, const Counts& c)
+{
+  std::printf("%-14s %7zu %3d %5d %9.1f%% %6.1f%% %9.3f\n", name.c_str(), scenes, c.ground_truth, c.predicted,
+              100 * c.precision(), 100 * c.recall(), c.ground_truth ? c.best_iou_sum / c.ground_truth : 0.0);
+}
+
+/// Per group of kGroups with scenes here, its counts in the JSON and a row of the table on stdout.
 void reportGroups(kp::tools::Json& j, const std::vector<Scene>& scenes)
 {
   for (const Group& g : kGroups)
   {
     Counts c;
-    int count = 0;
+    std::size_t count = 0;
     for (const Scene& s : scenes)
-      if (s.number >= g.first && s.number <= g.last)
+      if (s.set == g.set && s.number >= g.first && s.number <= g.last)
       {
         c.add(s.counts);
         ++count;
       }
-    j.key(g.name).beginObject().key("scenes").value(count);
+    if (count == 0)
+      continue;
+    // The learn set's groups keep their plain names; the test set's are prefixed.
+    const std::string name = std::string(g.set) == "learn" ? g.name : std::string(g.set) + "_" + g.name;
+    j.key(name).beginObject().key("scenes").value(count);
     writeCounts(j, c);
     j.endObject();
-    std::printf("%-10s %7d %3d %5d %9.1f%% %6.1f%%\n", g.name, count, c.ground_truth, c.predicted,
-                100 * c.precision(), 100 * c.recall());
+    printRow(name, count, c);
   }
 }
 
@@ -152,14 +207,14 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
   j.key("overall").beginObject();
   writeCounts(j, total);
   j.endObject().key("groups").beginObject();
-  std::cout << "group       scenes  gt  pred  precision  recall\n";
+  std::cout << "group           scenes  gt  pred  precision  recall  mean best IoU\n";
   reportGroups(j, scenes);
-  std::printf("%-10s %7zu %3d %5d %9.1f%% %6.1f%%\n", "overall", scenes.size(), total.ground_truth,
-              total.predicted, 100 * total.precision(), 100 * total.recall());
+  printRow("overall", scenes.size(), total);
   j.endObject().key("scenes").beginArray();
   for (const Scene& s : scenes)
   {
-    j.beginObject().key("name").value("learn" + std::to_string(s.number));
+    j.beginObject().key("name").value(s.name);
+    j.key("width").value(s.width).key("height").value(s.height);
     writeCounts(j, s.counts);
     j.key("ms").beginObject();
     for (int k = 0; k < kp::kStageCount; ++k)
@@ -190,16 +245,15 @@ int main(int argc, char** argv)
     if (!png_dir.empty())
       fs::create_directories(png_dir);
 
-    const std::vector<int> numbers = sceneNumbers(dir);
-    std::vector<Scene> scenes;
+    std::vector<Scene> scenes = scenesIn(dir);
     Counts total;
-    kp::tools::Progress progress("evaluate_segmentation", numbers.size());
-    for (int n : numbers)
+    kp::tools::Progress progress("evaluate_segmentation", scenes.size());
+    for (std::size_t k = 0; k < scenes.size(); ++k)
     {
-      scenes.push_back(evaluateScene(dir, n, params, threshold, png_dir));
-      total.add(scenes.back().counts);
-      progress.update(scenes.size(), "learn" + std::to_string(n) + " P=" + std::to_string(total.precision()).substr(0, 5) +
-                                         " R=" + std::to_string(total.recall()).substr(0, 5));
+      evaluateScene(dir, params, threshold, png_dir, scenes[k]);
+      total.add(scenes[k].counts);
+      progress.update(k + 1, scenes[k].name + " P=" + std::to_string(total.precision()).substr(0, 5) +
+                                 " R=" + std::to_string(total.recall()).substr(0, 5));
     }
     progress.finish();
     const std::string json = report(dir, threshold, scenes, total);

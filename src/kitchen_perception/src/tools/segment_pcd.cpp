@@ -1,7 +1,8 @@
-// segment_pcd: plane, surface and object segmentation of one organized PCD
-// file in any sensor frame, without ROS. See kUsage.
+// segment_pcd: plane, surface and object segmentation of one PCD file
+// (organized or not), without ROS. See kUsage.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/pcd_file.h"
+#include "cloud_overlay.h"
 #include "tool_util.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -15,8 +16,10 @@ namespace
 {
 const char* kUsage =
     "usage: segment_pcd FILE.pcd --json OUT [--png OUT.png] [--params YAML]\n"
-    "  Segments one organized cloud in its own (sensor) frame: the dominant support\n"
-    "  plane's normal is \"up\". JSON: {\"plane\": [a,b,c,d], \"objects\": [{\"indices\",\n"
+    "  Segments one cloud in its own frame: the dominant support plane's normal is \"up\".\n"
+    "  An unorganized cloud is projected onto the pixel grid of a camera first: at the\n"
+    "  origin in a sensor frame, else above the points (a world frame, z up). JSON:\n"
+    "  {\"plane\": [a,b,c,d], \"objects\": [{\"indices\" (into the file's points),\n"
     "  \"centroid\", \"dimensions\", \"center\", \"orientation\" [x,y,z,w]}]}.";
 
 void writeVector(kp::tools::Json& j, const char* key, const Eigen::Vector3f& v)
@@ -63,7 +66,7 @@ int main(int argc, char** argv)
     }
     j.endArray().endObject();
     out << "\n";
-    if (args.has("png") && !cv::imwrite(args.get("png"), kp::tools::overlayObjects(*cloud, result.objects)))
+    if (args.has("png") && !cv::imwrite(args.get("png"), kp::tools::overlayAnyCloud(*cloud, result.objects)))
       throw std::runtime_error(args.get("png") + ": cannot write");
     std::cerr << "segment_pcd: " << result.objects.size() << " objects\n";
     return 0;

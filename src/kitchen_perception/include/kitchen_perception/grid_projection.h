@@ -1,0 +1,89 @@
+// GridProjection: an unorganized cloud laid out on a camera's pixel grid, so
+// that the organized object segmentation runs on it unchanged.
+#pragma once
+
+#include "kitchen_perception/types.h"
+
+#include <utility>
+#include <vector>
+
+namespace kitchen_perception
+{
+/// A pinhole camera: pixel (u, v) sees the ray ((u - cx) / fx, (v - cy) / fy, 1)
+/// of its optical frame (z forward, x right, y down), which lies at `pose` in
+/// the cloud's frame.
+struct PinholeCamera
+{
+  Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+  float fx = 0.f, fy = 0.f, cx = 0.f, cy = 0.f;
+  int width = 0, height = 0;
+
+  /// The optical frame at `eye` looking at `target`, the image's up towards `up`.
+  static Eigen::Isometry3f lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
+                                     const Eigen::Vector3f& up);
+};
+
+/// Whether a cloud may have been taken by a sensor at `pose` (its optical
+/// frame in the cloud's frame): 95 % of its finite points lie in front of it
+/// within 60 degrees of its optical axis, as a depth camera's do.
+bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose);
+
+/// Where an unorganized cloud is seen from when no sensor pose is known: the
+/// origin for a cloud in its sensor's frame (seenFrom the origin), else
+/// viewpointAbove with z up (a world frame, REP 103).
+Eigen::Vector3f viewpointOf(const Cloud& cloud);
+
+/// A viewpoint for a cloud in a world frame whose up axis is `up`: 1.2 m from
+/// the points' median, 60 degrees above the horizon, on the -y side of frameWithUp(up).
+/// A merged or reconstructed scene has no single sensor; from there a table's
+/// top and the objects' fronts are in view, at the range of a Kinect over a
+/// table, for which the segmentation's tolerances are set.
+Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up);
+
+/// The pose of the camera an unorganized cloud is projected through: the
+/// sensor's at `sensor_pose` when the points lie in front of it (seenFrom),
+/// else one at its position looking at the points' centroid, the image's up
+/// along `up`.
+Eigen::Isometry3f projectionPose(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up);
+
+/// The intrinsics of a camera at `pose` for an unorganized cloud (pose and
+/// extrinsics are not estimated). A cloud that was organized once (its NaNs
+/// removed, cropped) keeps its points on the rays of whole pixels: x/z and y/z
+/// step by 1/fx and 1/fy, which gives the original camera's fx, fy and a grid
+/// holding each point on its own pixel. Any other cloud (merged, voxelized)
+/// gets a pixel for about two points: f is the square root of half the points
+/// per square radian of the image area they cover (0.01 rad cells). The image
+/// spans the rays of the points in front of the camera and has at most
+/// kMaxCloudPoints pixels. Throws InputError if no point is in front of it.
+PinholeCamera fitPinhole(const Cloud& cloud, const Eigen::Isometry3f& pose);
+
+/// An unorganized cloud on a camera's pixel grid: each pixel holds the input
+/// point nearest the camera among those on its ray; the others are hidden.
+class GridProjection
+{
+public:
+  /// Keeps a reference to `cloud`, which must outlive the projection.
+  GridProjection(const Cloud& cloud, const PinholeCamera& camera);
+
+  /// Organized, the input points in the input's frame; NaN where no point is.
+  const Cloud& grid() const { return *grid_; }
+  /// Per pixel, the index of the input point it holds, or -1.
+  int inputIndex(int pixel) const { return input_index_[static_cast<std::size_t>(pixel)]; }
+  /// The fraction of the finite input points the grid holds (the others are hidden).
+  double heldFraction() const { return static_cast<double>(held_) / static_cast<double>(held_ + hidden_.size()); }
+
+  /// Each set of grid pixels as input indices, sorted. A hidden point joins the
+  /// set holding the nearest point among its pixel and the 8 around it, if
+  /// that point is within `tolerance` times its range from the camera.
+  std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance) const;
+
+private:
+  const Cloud& input_;
+  PinholeCamera camera_;
+  Cloud::Ptr grid_;
+  std::vector<int> input_index_;
+  std::vector<std::pair<int, int>> hidden_;  ///< (input index, its pixel)
+  std::size_t held_ = 0;
+};
+
+}  // namespace kitchen_perception

@@ -1,0 +1,281 @@
+#include "kitchen_perception/grid_projection.h"
+
+#include <kitchen_diagnostics/statistics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kitchen_perception
+{
+namespace
+{
+/// Sample size for the lattice test: every column and row of a camera image
+/// is represented many times over, and sorting it costs little.
+constexpr std::size_t kLatticeSample = 20000;
+
+/// The rays (x/z, y/z in the camera frame) of the finite points in front of the camera.
+struct Rays
+{
+  std::vector<float> a, b;
+  float a_min = std::numeric_limits<float>::max(), a_max = std::numeric_limits<float>::lowest();
+  float b_min = std::numeric_limits<float>::max(), b_max = std::numeric_limits<float>::lowest();
+};
+
+Rays raysOf(const Cloud& cloud, const Eigen::Isometry3f& pose)
+{
+  const Eigen::Isometry3f camera_from_cloud = pose.inverse();
+  Rays rays;
+  rays.a.reserve(cloud.size());
+  rays.b.reserve(cloud.size());
+  for (const PointT& p : cloud.points)
+  {
+    if (!isFinite(p))
+      continue;
+    const Eigen::Vector3f q = camera_from_cloud * p.getVector3fMap();
+    if (q.z() <= 0.f)
+      continue;
+    const float a = q.x() / q.z(), b = q.y() / q.z();
+    rays.a.push_back(a);
+    rays.b.push_back(b);
+    rays.a_min = std::min(rays.a_min, a);
+    rays.a_max = std::max(rays.a_max, a);
+    rays.b_min = std::min(rays.b_min, b);
+    rays.b_max = std::max(rays.b_max, b);
+  }
+  return rays;
+}
+
+/// The step of the lattice `values` lie on (each a whole number of steps from
+/// the smallest, within a tenth of a step for 90 % of them), or 0 if none.
+float latticeStep(const std::vector<float>& values)
+{
+  const std::size_t stride = 1 + values.size() / kLatticeSample;
+  std::vector<float> sample;
+  for (std::size_t k = 0; k < values.size(); k += stride)
+    sample.push_back(values[k]);
+  std::sort(sample.begin(), sample.end());
+  std::vector<float> steps;
+  for (std::size_t k = 1; k < sample.size(); ++k)
+    if (sample[k] - sample[k - 1] > 1e-5f)  // the same pixel's ray within float rounding
+      steps.push_back(sample[k] - sample[k - 1]);
+  if (steps.size() < 10)
+    return 0.f;
+  const float step = static_cast<float>(kitchen_diagnostics::percentile(steps, 0.5));
+  const auto on_lattice = std::count_if(sample.begin(), sample.end(), [&](float value) {
+    const float k = (value - sample.front()) / step;
+    return std::abs(k - std::round(k)) < 0.1f;
+  });
+  return on_lattice >= 0.9 * static_cast<double>(sample.size()) ? step : 0.f;
+}
+
+/// Pixels per radian for about two points per pixel where the points are:
+/// scattered points leave a grid of one per pixel full of holes, which cut
+/// objects apart; the points a pixel hides join it again (toInput).
+float densityFocalLength(const Rays& rays)
+{
+  const float cell = 0.01f;  // rad
+  const int cols = static_cast<int>((rays.a_max - rays.a_min) / cell) + 1;
+  const int rows = static_cast<int>((rays.b_max - rays.b_min) / cell) + 1;
+  if (static_cast<double>(cols) * rows > 1e7)
+    throw InputError("ObjectSegmentation: the points span more than the field of view of a camera");
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0);
+  for (std::size_t k = 0; k < rays.a.size(); ++k)
+    occupied[static_cast<std::size_t>((rays.b[k] - rays.b_min) / cell) * cols +
+             static_cast<std::size_t>((rays.a[k] - rays.a_min) / cell)] = 1;
+  const double area = cell * cell * static_cast<double>(std::count(occupied.begin(), occupied.end(), 1));
+  return static_cast<float>(std::sqrt(0.5 * static_cast<double>(rays.a.size()) / area));
+}
+}  // namespace
+
+Eigen::Isometry3f PinholeCamera::lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
+                                           const Eigen::Vector3f& up)
+{
+  const Eigen::Vector3f z = (target - eye).normalized();
+  Eigen::Vector3f x = z.cross(up);  // image right
+  if (x.norm() < 1e-3f)             // looking along `up`: any right will do
+    x = z.cross(std::abs(z.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY());
+  x.normalize();
+  Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+  pose.linear() << x, z.cross(x), z;  // y: image down
+  pose.translation() = eye;
+  return pose;
+}
+
+bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose)
+{
+  const Eigen::Isometry3f camera_from_cloud = pose.inverse();
+  std::size_t finite = 0, in_front = 0;
+  const float tan60 = std::sqrt(3.f);
+  for (const PointT& p : cloud.points)
+    if (isFinite(p))
+    {
+      ++finite;
+      const Eigen::Vector3f q = camera_from_cloud * p.getVector3fMap();
+      in_front += q.z() > 0.f && std::hypot(q.x(), q.y()) < tan60 * q.z();
+    }
+  return finite > 0 && in_front >= 0.95 * static_cast<double>(finite);
+}
+
+Eigen::Vector3f viewpointOf(const Cloud& cloud)
+{
+  if (seenFrom(cloud, Eigen::Isometry3f::Identity()))
+    return Eigen::Vector3f::Zero();
+  return viewpointAbove(cloud, Eigen::Vector3f::UnitZ());
+}
+
+Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up)
+{
+  std::vector<float> xs, ys, zs;
+  for (const PointT& p : cloud.points)
+    if (isFinite(p))
+    {
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+      zs.push_back(p.z);
+    }
+  if (xs.empty())
+    throw InputError("ObjectSegmentation: every point is NaN");
+  const Eigen::Vector3f median(static_cast<float>(kitchen_diagnostics::percentile(xs, 0.5)),
+                               static_cast<float>(kitchen_diagnostics::percentile(ys, 0.5)),
+                               static_cast<float>(kitchen_diagnostics::percentile(zs, 0.5)));
+  // The tolerances grow with the range as a Kinect's noise does: a virtual
+  // camera farther away than a real one at a table would loosen them.
+  const float distance = 1.2f;
+  const float elevation = static_cast<float>(M_PI) / 3.f;
+  const Eigen::Matrix3f frame = frameWithUp(up.normalized());  // columns: x, y, up
+  return median + distance * (-std::cos(elevation) * frame.col(1) + std::sin(elevation) * frame.col(2));
+}
+
+Eigen::Isometry3f projectionPose(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up)
+{
+  if (seenFrom(cloud, sensor_pose))
+    return sensor_pose;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t finite = 0;
+  for (const PointT& p : cloud.points)
+    if (isFinite(p))
+    {
+      sum += p.getVector3fMap().cast<double>();
+      ++finite;
+    }
+  if (finite == 0)
+    throw InputError("ObjectSegmentation: every point is NaN");
+  return PinholeCamera::lookingAt(sensor_pose.translation(), (sum / static_cast<double>(finite)).cast<float>(), up);
+}
+
+PinholeCamera fitPinhole(const Cloud& cloud, const Eigen::Isometry3f& pose)
+{
+  const Rays rays = raysOf(cloud, pose);
+  if (rays.a.empty())
+    throw InputError("ObjectSegmentation: no point in front of the camera the cloud is projected through");
+  PinholeCamera camera;
+  camera.pose = pose;
+  const float step_a = latticeStep(rays.a), step_b = latticeStep(rays.b);
+  if (step_a > 0.f && step_b > 0.f)
+  {
+    camera.fx = 1.f / step_a;
+    camera.fy = 1.f / step_b;
+  }
+  else
+    camera.fx = camera.fy = densityFocalLength(rays);
+  // At most kMaxCloudPoints pixels: a coarser grid for a cloud spread too wide.
+  const double pixels = static_cast<double>(camera.fx) * camera.fy * (rays.a_max - rays.a_min) * (rays.b_max - rays.b_min);
+  if (pixels > 0.9 * kMaxCloudPoints)
+  {
+    const float shrink = static_cast<float>(std::sqrt(0.9 * kMaxCloudPoints / pixels));
+    camera.fx *= shrink;
+    camera.fy *= shrink;
+  }
+  camera.cx = -camera.fx * rays.a_min;
+  camera.cy = -camera.fy * rays.b_min;
+  camera.width = static_cast<int>(std::lround(camera.fx * (rays.a_max - rays.a_min))) + 1;
+  camera.height = static_cast<int>(std::lround(camera.fy * (rays.b_max - rays.b_min))) + 1;
+  return camera;
+}
+
+GridProjection::GridProjection(const Cloud& cloud, const PinholeCamera& camera)
+  : input_(cloud), camera_(camera), input_index_(static_cast<std::size_t>(camera.width) * camera.height, -1)
+{
+  PointT empty;
+  empty.x = empty.y = empty.z = std::numeric_limits<float>::quiet_NaN();
+  grid_.reset(new Cloud(static_cast<std::uint32_t>(camera.width), static_cast<std::uint32_t>(camera.height), empty));
+  grid_->is_dense = false;
+  grid_->header = cloud.header;
+  std::vector<float> depth(input_index_.size(), std::numeric_limits<float>::max());
+  const Eigen::Isometry3f camera_from_cloud = camera.pose.inverse();
+  for (int i = 0; i < static_cast<int>(cloud.size()); ++i)
+  {
+    if (!isFinite(cloud[i]))
+      continue;
+    const Eigen::Vector3f q = camera_from_cloud * cloud[i].getVector3fMap();
+    const long u = q.z() > 0.f ? std::lround(camera.fx * q.x() / q.z() + camera.cx) : -1;
+    const long v = q.z() > 0.f ? std::lround(camera.fy * q.y() / q.z() + camera.cy) : -1;
+    if (u < 0 || v < 0 || u >= camera.width || v >= camera.height)
+    {
+      hidden_.emplace_back(i, -1);  // behind the camera or outside its image: in no object
+      continue;
+    }
+    const int pixel = static_cast<int>(v * camera.width + u);
+    int& held = input_index_[pixel];
+    if (held >= 0 && depth[pixel] <= q.z())
+    {
+      hidden_.emplace_back(i, pixel);
+      continue;
+    }
+    if (held >= 0)
+      hidden_.emplace_back(held, pixel);
+    else
+      ++held_;
+    held = i;
+    depth[pixel] = q.z();
+    (*grid_)[pixel] = cloud[i];
+  }
+}
+
+std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vector<int>>& pixel_sets,
+                                                      float tolerance) const
+{
+  std::vector<int> set_of(input_index_.size(), -1);
+  std::vector<std::vector<int>> sets(pixel_sets.size());
+  for (std::size_t s = 0; s < pixel_sets.size(); ++s)
+    for (int pixel : pixel_sets[s])
+    {
+      set_of[pixel] = static_cast<int>(s);
+      sets[s].push_back(input_index_[pixel]);
+    }
+  const int width = camera_.width, height = camera_.height;
+  for (const auto& [i, pixel] : hidden_)
+  {
+    if (pixel < 0)
+      continue;
+    const Eigen::Vector3f p = input_[i].getVector3fMap();
+    const float range = (p - camera_.pose.translation()).norm();
+    float best = tolerance * range;
+    int best_set = -1;
+    const int u = pixel % width, v = pixel / width;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du)
+      {
+        const int uu = u + du, vv = v + dv;
+        if (uu < 0 || vv < 0 || uu >= width || vv >= height)
+          continue;
+        const int j = vv * width + uu;
+        if (set_of[j] < 0)
+          continue;
+        const float distance = ((*grid_)[j].getVector3fMap() - p).norm();
+        if (distance < best)
+        {
+          best = distance;
+          best_set = set_of[j];
+        }
+      }
+    if (best_set >= 0)
+      sets[best_set].push_back(i);
+  }
+  for (std::vector<int>& set : sets)
+    std::sort(set.begin(), set.end());
+  return sets;
+}
+
+}  // namespace kitchen_perception

@@ -1,0 +1,187 @@
+// Unorganized clouds: the camera fit, the projection onto its grid and the
+// segmentation of an unorganized cloud against that of the organized one.
+#include "kitchen_perception/grid_projection.h"
+#include "kitchen_perception/pipeline.h"
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace kitchen_perception;
+
+namespace
+{
+/// The finite points of an organized cloud in the same order, unorganized,
+/// and for each the index it had in the organized one.
+struct Flattened
+{
+  explicit Flattened(const Cloud& organized) : cloud(new Cloud)
+  {
+    for (std::size_t i = 0; i < organized.size(); ++i)
+      if (isFinite(organized[i]))
+      {
+        cloud->push_back(organized[i]);
+        organized_index.push_back(static_cast<int>(i));
+      }
+  }
+  Cloud::Ptr cloud;
+  std::vector<int> organized_index;
+};
+
+/// A scene of three objects on the table, two of them touching.
+SyntheticScene threeObjects()
+{
+  SyntheticScene scene;
+  const float top = scene.tableTop();
+  scene.boxes = { { { -0.2f, 0.1f, top + 0.1f }, { 0.16f, 0.06f, 0.2f }, 0.4f },
+                  { { 0.f, -0.1f, top + 0.06f }, { 0.1f, 0.1f, 0.12f }, 0.f, 40, 200, 40 },
+                  { { -0.04f, 0.f, top + 0.08f }, { 0.1f, 0.1f, 0.16f }, 0.f, 200, 40, 40 } };
+  scene.cylinders = { { { 0.2f, 0.2f, top }, 0.05f, 0.08f } };
+  return scene;
+}
+
+TEST(FitPinhole, RecoversTheCameraOfACloudWhoseNaNsWereRemoved)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera camera = test::tableCamera(scene);
+  const Flattened flat(*scene.render(camera, test::kNoise));
+  const PinholeCamera fitted = fitPinhole(*flat.cloud, Eigen::Isometry3f::Identity());
+  EXPECT_NEAR(fitted.fx, camera.fx, 0.002f * camera.fx);
+  EXPECT_NEAR(fitted.fy, camera.fy, 0.002f * camera.fy);
+  // Every point on its own pixel, at its original place up to a shift.
+  const GridProjection projection(*flat.cloud, fitted);
+  int placed = 0;
+  for (int pixel = 0; pixel < fitted.width * fitted.height; ++pixel)
+    placed += projection.inputIndex(pixel) >= 0;
+  EXPECT_EQ(placed, static_cast<int>(flat.cloud->size()));
+  EXPECT_LE(fitted.width, camera.width);
+  EXPECT_LE(fitted.height, camera.height);
+}
+
+TEST(FitPinhole, GivesAScatteredCloudAPixelForAboutTwoPoints)
+{
+  // 20,000 points scattered over a 0.4 x 0.3 rad patch, 1 m in front of the camera.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> a(-0.2f, 0.2f), b(-0.15f, 0.15f);
+  Cloud cloud;
+  for (int k = 0; k < 20000; ++k)
+    cloud.push_back(PointT(a(random), b(random), 1.f));
+  const PinholeCamera fitted = fitPinhole(cloud, Eigen::Isometry3f::Identity());
+  const float expected = std::sqrt(0.5f * 20000.f / (0.4f * 0.3f));  // pixels per radian
+  EXPECT_NEAR(fitted.fx, expected, 0.05f * expected);
+  EXPECT_NEAR(static_cast<float>(fitted.width * fitted.height), 10000.f, 1000.f);
+}
+
+TEST(GridProjection, AHiddenPointJoinsTheSetOfTheNearPointInFrontOfIt)
+{
+  // A 12 x 12 lattice 1 m away, and one more point 5 mm behind pixel (4, 4).
+  Cloud cloud;
+  for (int v = 0; v < 12; ++v)
+    for (int u = 0; u < 12; ++u)
+      cloud.push_back(PointT(0.002f * u, 0.002f * v, 1.f));
+  cloud.push_back(PointT(0.008f * 1.005f, 0.008f * 1.005f, 1.005f));
+  const PinholeCamera fitted = fitPinhole(cloud, Eigen::Isometry3f::Identity());
+  ASSERT_EQ(fitted.width, 12);
+  ASSERT_EQ(fitted.height, 12);
+  const GridProjection projection(cloud, fitted);
+  EXPECT_EQ(projection.inputIndex(52), 52);
+  const std::vector<std::vector<int>> sets = projection.toInput({ { 52, 53 }, { 0 } }, 0.016f);
+  EXPECT_EQ(sets[0], (std::vector<int>{ 52, 53, 144 }));
+  EXPECT_EQ(sets[1], (std::vector<int>{ 0 }));
+  // Too far behind for the tolerance: in no set.
+  EXPECT_EQ(projection.toInput({ { 52 } }, 0.001f)[0], (std::vector<int>{ 52 }));
+}
+
+TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera camera = test::tableCamera(scene);
+  const Cloud::Ptr in_camera = scene.render(camera, test::kNoise);
+  EXPECT_TRUE(viewpointOf(*in_camera).isZero());
+  const Eigen::Vector3f eye = viewpointOf(*test::toWorld(*in_camera, camera));
+  EXPECT_GT(eye.z(), scene.tableTop() + 0.3f);
+}
+
+/// The best fraction of `object` (organized pixel indices) covered by one of
+/// `objects` (indices into `flat`), by IoU.
+double bestIoU(const std::vector<int>& object, const std::vector<Object>& objects, const Flattened& flat)
+{
+  double best = 0.0;
+  for (const Object& o : objects)
+  {
+    std::vector<int> mapped;
+    for (int i : o.indices)
+      mapped.push_back(flat.organized_index[i]);
+    std::vector<int> common;
+    std::set_intersection(object.begin(), object.end(), mapped.begin(), mapped.end(), std::back_inserter(common));
+    best = std::max(best, static_cast<double>(common.size()) / (object.size() + mapped.size() - common.size()));
+  }
+  return best;
+}
+
+// With the camera pose known (as the calibration gives it), the unorganized
+// cloud lands on the camera's own grid: the same objects as the organized one.
+TEST(UnorganizedSegmentation, FindsTheSameObjectsAsTheOrganizedCloud)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera camera = test::tableCamera(scene);
+  const Cloud::Ptr organized = scene.render(camera, test::kNoise, 7);
+  const Flattened flat(*organized);
+  PipelineParams params;
+  params.preprocessor.min_z = scene.tableTop() - 0.1;
+  const auto run = [&](const Cloud::Ptr& cloud) {
+    Pipeline pipeline(params);
+    pipeline.registrar().setInitialTransform(camera.world_from_camera);
+    return pipeline.run(cloud).objects;
+  };
+  const std::vector<Object> expected = run(organized);
+  const std::vector<Object> objects = run(flat.cloud);
+  ASSERT_EQ(expected.size(), 4u);
+  ASSERT_EQ(objects.size(), expected.size());
+  for (const Object& o : expected)
+    EXPECT_GT(bestIoU(o.indices, objects, flat), 0.98);
+  for (const Object& o : objects)
+    EXPECT_TRUE(std::is_sorted(o.indices.begin(), o.indices.end()));
+}
+
+// A world-frame cloud (z up) in shuffled order, no pose, the site's crop: seen
+// from above the table, the same four objects, their indices into the input.
+TEST(UnorganizedSegmentation, SegmentsAShuffledWorldFrameCloudWithoutAPose)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera camera = test::tableCamera(scene);
+  std::vector<int> labels;
+  const Cloud::Ptr world = test::toWorld(*scene.render(camera, test::kNoise, 7, &labels), camera);
+  std::vector<int> order;
+  for (std::size_t i = 0; i < world->size(); ++i)
+    if (isFinite((*world)[i]))
+      order.push_back(static_cast<int>(i));
+  std::shuffle(order.begin(), order.end(), std::mt19937(5));
+  Cloud::Ptr shuffled(new Cloud);
+  std::vector<int> shuffled_labels;
+  for (int i : order)
+  {
+    shuffled->push_back((*world)[i]);
+    shuffled_labels.push_back(labels[i]);
+  }
+  PipelineParams params;
+  params.preprocessor.min_z = scene.tableTop() - 0.1;
+  const std::vector<Object> objects = Pipeline(params).run(shuffled).objects;
+  ASSERT_EQ(objects.size(), 4u);
+  std::set<int> found;
+  for (const Object& o : objects)
+  {
+    std::map<int, int> votes;
+    for (int i : o.indices)
+      ++votes[shuffled_labels[i]];
+    const auto best = std::max_element(votes.begin(), votes.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_GE(best->first, SyntheticScene::kObjectLabel);
+    EXPECT_GT(best->second, 0.9 * o.indices.size());  // a coarser grid than the camera's: rougher borders
+    found.insert(best->first);
+  }
+  EXPECT_EQ(found.size(), 4u);
+}
+}  // namespace
