@@ -51,7 +51,10 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 # ROS-free library: one class per stage (include/kitchen_perception/*.h).
 add_library(${PROJECT_NAME}
   src/lib/geometry.cpp
+  src/lib/grid_projection.cpp
+  src/lib/object_box.cpp
   src/lib/object_segmentation.cpp
+  src/lib/part_merging.cpp
   src/lib/pcd_file.cpp
   src/lib/pipeline.cpp
   src/lib/plane_segmentation.cpp
@@ -75,7 +78,7 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME} ${catkin_LIBRARIE
 
 # Command-line tools; all but capture_ground_truth need no ROS master. Their helpers
 # (tool_util.h: options, JSON) are the later packages' tools' too.
-add_library(${PROJECT_NAME}_tools STATIC src/tools/tool_util.cpp)
+add_library(${PROJECT_NAME}_tools STATIC src/tools/cloud_overlay.cpp src/tools/tool_util.cpp)
 set_target_properties(${PROJECT_NAME}_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 set(TOOLS bench_segmentation capture_ground_truth evaluate_segmentation segment_pcd)
@@ -100,11 +103,14 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}
     test/main.cpp
     test/test_config_mapping.cpp
+    test/test_grid_projection.cpp
     test/test_object_segmentation.cpp
+    test/test_part_merging.cpp
     test/test_pipeline_params.cpp
     test/test_plane_segmentation.cpp
     test/test_preprocessor.cpp
     test/test_registrar.cpp
+    test/test_segmentation_steps.cpp
     test/test_surface_segmentation.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} ${catkin_LIBRARIES})

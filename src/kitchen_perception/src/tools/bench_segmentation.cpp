@@ -5,6 +5,8 @@
 #include "kitchen_perception/pcd_file.h"
 #include "kitchen_perception/tool_util.h"
 
+#include <kitchen_diagnostics/statistics.h>
+
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -20,10 +22,11 @@ namespace fs = std::filesystem;
 namespace
 {
 const char* kUsage =
-    "usage: bench_segmentation [--json OUT] [--mosd DIR] [--frames N] [--params YAML]\n"
+    "usage: bench_segmentation [--json OUT] [--mosd DIR] [--frames N] [--params YAML] [--unorganized]\n"
     "  Times calibration (kept transform + crop + voxel grid), plane, surface and object\n"
     "  segmentation per 512x424 frame on one core: synthetic tabletop scenes by default,\n"
-    "  or the mOSD scenes cropped to their central 512x424 pixels.";
+    "  or the mOSD scenes cropped to their central 512x424 pixels; --unorganized: each\n"
+    "  frame's finite points only, as an unorganized cloud (the pose still known).";
 
 // Thesis Table 14.2, average time per step (ms).
 const double kThesisMs[kp::kStageCount] = { 253, 256, 264, 368 };
@@ -89,11 +92,107 @@ struct Stats
   double mean, p95;
 };
 
-Stats stats(std::vector<double> ms)
+Stats stats(const std::vector<double>& ms)
 {
-  std::sort(ms.begin(), ms.end());
-  const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
-  return { mean, ms[std::min(ms.size() - 1, static_cast<std::size_t>(0.95 * ms.size()))] };
+  return { kitchen_diagnostics::mean(ms), kitchen_diagnostics::percentile(ms, 0.95) };
+}
+
+/// The frames' finite points only, unorganized (height 1), in the same order.
+std::vector<Frame> unorganized(std::vector<Frame> frames)
+{
+  for (Frame& frame : frames)
+  {
+    kp::Cloud::Ptr points(new kp::Cloud);
+    for (const kp::PointT& p : frame.camera_cloud->points)
+      if (kp::isFinite(p))
+        points->push_back(p);
+    frame.camera_cloud = points;
+  }
+  return frames;
+}
+
+/// A volume of interest around the table in each frame's world frame (mOSD:
+/// z = 0 on the table; synthetic: the table top at 0.75 m), then --params.
+kp::PipelineParams benchParams(bool mosd, const kp::tools::Args& args)
+{
+  kp::PipelineParams params;
+  params.preprocessor.min_x = params.preprocessor.min_y = -1.0;
+  params.preprocessor.max_x = params.preprocessor.max_y = 1.0;
+  params.preprocessor.min_z = mosd ? -0.05 : 0.6;
+  params.preprocessor.max_z = mosd ? 0.6 : 1.3;
+  if (args.has("params"))
+    params.load(args.get("params"));
+  return params;
+}
+
+/// Wall and CPU milliseconds per stage and of all stages, one entry per timed frame.
+struct Timings
+{
+  std::array<std::vector<double>, kp::kStageCount> ms, cpu_ms;
+  std::vector<double> total, cpu_total;
+  std::size_t objects = 0, points = 0;
+};
+
+/// Runs `repeats` frames (cycling through `frames`) after two warm-up frames.
+Timings timeFrames(const std::vector<Frame>& frames, const kp::PipelineParams& params, int repeats)
+{
+  Timings t;
+  kp::tools::Progress progress("bench_segmentation", static_cast<std::size_t>(repeats));
+  for (int k = -2; k < repeats; ++k)
+  {
+    const Frame& frame = frames[static_cast<std::size_t>(k + 2) % frames.size()];
+    kp::Pipeline pipeline(params);
+    pipeline.registrar().setInitialTransform(frame.world_from_camera);
+    const kp::PipelineResult result = pipeline.run(frame.camera_cloud);
+    if (k < 0)
+      continue;
+    t.objects += result.objects.size();
+    t.points += frame.camera_cloud->size();
+    double sum = 0.0, cpu_sum = 0.0;
+    for (int s = 0; s < kp::kStageCount; ++s)
+    {
+      t.ms[s].push_back(result.milliseconds[s]);
+      t.cpu_ms[s].push_back(result.cpu_milliseconds[s]);
+      sum += result.milliseconds[s];
+      cpu_sum += result.cpu_milliseconds[s];
+    }
+    t.total.push_back(sum);
+    t.cpu_total.push_back(cpu_sum);
+    if (k % 10 == 9 || k + 1 == repeats)
+      progress.update(static_cast<std::size_t>(k + 1), "");
+  }
+  progress.finish();
+  return t;
+}
+
+/// The table on stdout and the same figures as JSON.
+std::string report(const Timings& t, const std::string& source, const kp::Cloud& first_frame, int repeats)
+{
+  std::ostringstream json;
+  kp::tools::Json j(json);
+  j.beginObject().key("source").value(source);
+  j.key("width").value(static_cast<int>(first_frame.width));
+  j.key("height").value(static_cast<int>(first_frame.height));
+  j.key("frames").value(repeats).key("mean_objects").value(static_cast<double>(t.objects) / repeats);
+  j.key("mean_points").value(static_cast<double>(t.points) / repeats);
+  std::printf("%s, %.0f points per frame on average\n", source.c_str(), static_cast<double>(t.points) / repeats);
+  // Wall time is what a frame waits; CPU time is what it costs the core,
+  // unaffected by other processes on a shared machine.
+  const auto row = [&](const char* name, const std::vector<double>& wall, const std::vector<double>& cpu,
+                       double thesis) {
+    const Stats w = stats(wall), c = stats(cpu);
+    j.key(name).beginObject().key("mean_ms").value(w.mean).key("p95_ms").value(w.p95);
+    j.key("cpu_mean_ms").value(c.mean).key("cpu_p95_ms").value(c.p95).key("thesis_ms").value(thesis).endObject();
+    std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %11.0f\n", name, w.mean, w.p95, c.mean, c.p95, thesis);
+  };
+  std::printf("%-22s %9s %9s %9s %9s %11s\n", "stage", "mean ms", "p95 ms", "cpu mean", "cpu p95", "thesis ms");
+  j.key("stages").beginObject();
+  for (int s = 0; s < kp::kStageCount; ++s)
+    row(kp::kStageNames[s], t.ms[s], t.cpu_ms[s], kThesisMs[s]);
+  j.endObject();
+  row("total", t.total, t.cpu_total, std::accumulate(std::begin(kThesisMs), std::end(kThesisMs), 0.0));
+  j.endObject();
+  return json.str();
 }
 }  // namespace
 
@@ -101,7 +200,7 @@ int main(int argc, char** argv)
 {
   try
   {
-    const kp::tools::Args args(argc, argv, { "help" });
+    const kp::tools::Args args(argc, argv, { "help", "unorganized" });
     if (args.has("help"))
     {
       std::cerr << kUsage << "\n";
@@ -110,71 +209,17 @@ int main(int argc, char** argv)
     cv::setNumThreads(1);  // one core, as on the robot's shared machine
     const int repeats = std::stoi(args.get("frames", "200"));
     const bool mosd = args.has("mosd");
-    const std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
+    std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
+    if (args.has("unorganized"))
+      frames = unorganized(std::move(frames));
     if (frames.empty())
       throw std::runtime_error("no frames");
-    // A volume of interest around the table in each frame's world frame
-    // (mOSD: z = 0 on the table; synthetic: the table top at 0.75 m).
-    kp::PipelineParams params;
-    params.preprocessor.min_x = params.preprocessor.min_y = -1.0;
-    params.preprocessor.max_x = params.preprocessor.max_y = 1.0;
-    params.preprocessor.min_z = mosd ? -0.05 : 0.6;
-    params.preprocessor.max_z = mosd ? 0.6 : 1.3;
-    if (args.has("params"))
-      params.load(args.get("params"));
-
-    std::array<std::vector<double>, kp::kStageCount> ms, cpu_ms;
-    std::vector<double> total, cpu_total;
-    std::size_t objects = 0;
-    kp::tools::Progress progress("bench_segmentation", static_cast<std::size_t>(repeats));
-    for (int k = -2; k < repeats; ++k)  // two warm-up frames
-    {
-      const Frame& frame = frames[static_cast<std::size_t>(k + 2) % frames.size()];
-      kp::Pipeline pipeline(params);
-      pipeline.registrar().setInitialTransform(frame.world_from_camera);
-      const kp::PipelineResult result = pipeline.run(frame.camera_cloud);
-      if (k < 0)
-        continue;
-      objects += result.objects.size();
-      double sum = 0.0, cpu_sum = 0.0;
-      for (int s = 0; s < kp::kStageCount; ++s)
-      {
-        ms[s].push_back(result.milliseconds[s]);
-        cpu_ms[s].push_back(result.cpu_milliseconds[s]);
-        sum += result.milliseconds[s];
-        cpu_sum += result.cpu_milliseconds[s];
-      }
-      total.push_back(sum);
-      cpu_total.push_back(cpu_sum);
-      if (k % 10 == 9 || k + 1 == repeats)
-        progress.update(static_cast<std::size_t>(k + 1), "");
-    }
-    progress.finish();
-
-    std::ostringstream json;
-    kp::tools::Json j(json);
-    j.beginObject().key("source").value(mosd ? "mosd " + args.get("mosd") : std::string("synthetic"));
-    j.key("width").value(static_cast<int>(frames[0].camera_cloud->width));
-    j.key("height").value(static_cast<int>(frames[0].camera_cloud->height));
-    j.key("frames").value(repeats).key("mean_objects").value(static_cast<double>(objects) / repeats);
-    // Wall time is what a frame waits; CPU time is what it costs the core,
-    // unaffected by other processes on a shared machine.
-    const auto report = [&](const char* name, const std::vector<double>& wall, const std::vector<double>& cpu,
-                            double thesis) {
-      const Stats w = stats(wall), c = stats(cpu);
-      j.key(name).beginObject().key("mean_ms").value(w.mean).key("p95_ms").value(w.p95);
-      j.key("cpu_mean_ms").value(c.mean).key("cpu_p95_ms").value(c.p95).key("thesis_ms").value(thesis).endObject();
-      std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %11.0f\n", name, w.mean, w.p95, c.mean, c.p95, thesis);
-    };
-    std::printf("%-22s %9s %9s %9s %9s %11s\n", "stage", "mean ms", "p95 ms", "cpu mean", "cpu p95", "thesis ms");
-    j.key("stages").beginObject();
-    for (int s = 0; s < kp::kStageCount; ++s)
-      report(kp::kStageNames[s], ms[s], cpu_ms[s], kThesisMs[s]);
-    j.endObject();
-    report("total", total, cpu_total, std::accumulate(std::begin(kThesisMs), std::end(kThesisMs), 0.0));
-    j.endObject();
+    const Timings timings = timeFrames(frames, benchParams(mosd, args), repeats);
+    const std::string source = (mosd ? "mosd " + args.get("mosd") : std::string("synthetic")) +
+                               (args.has("unorganized") ? " unorganized" : "");
+    const std::string json = report(timings, source, *frames[0].camera_cloud, repeats);
     if (args.has("json"))
-      std::ofstream(args.get("json")) << json.str() << "\n";
+      std::ofstream(args.get("json")) << json << "\n";
     return 0;
   }
   catch (const std::exception& e)
