@@ -13,7 +13,7 @@ import tempfile
 
 import numpy as np
 
-from . import benchmark, breakfast, demonstrations, evidence_cli, evidence_protocols, experiments, mixed, \
+from . import benchmark, converters_cli, demonstrations, evidence_cli, evidence_protocols, experiments, mixed, \
     oracle, plotting, standard_classifiers
 from .batches import BatchRunner
 from .decision import PARAMETERS_FILE, decide_trace, load_parameters, save_parameters
@@ -22,7 +22,6 @@ from .errors import A2SNError
 from .event_noise import NoiseSettings
 from .experiments import THESIS_TABLE_15_1
 from .graph import load_graph_dir
-from .kscgr import convert_to_csv
 from .objects import KitchenObjects
 from .sequences import Sequence, group_by_action, load_labelled_sequences
 from .settings import (DEFAULT_DECAY, DEFAULT_RATE_HZ, EVENT_WEIGHT_RULES, FALSE_POSITIVE_COST, THESIS_ALPHA,
@@ -437,7 +436,7 @@ def cmd_classifiers(args):
     return 0
 
 
-# ---------------------------------------------------------------- bench, convert
+# ---------------------------------------------------------------- bench
 def cmd_bench(args):
     if args.max_graphs < 1 or args.nodes_per_graph < 2 or args.repeats < 1 or args.reference_repeats < 1:
         raise A2SNError("--max-graphs, --repeats, --reference-repeats must be >= 1, --nodes-per-graph >= 2")
@@ -455,21 +454,16 @@ def cmd_bench(args):
     return 0
 
 
-def cmd_convert_kscgr(args):
-    objects, sequences = convert_to_csv(args.input, args.out)
-    print("%d sequences, %d objects -> %s" % (len(sequences), len(objects), args.out))
-    return 0
-
-
-def cmd_convert_breakfast(args):
-    objects, sequences = breakfast.convert_to_csv(args.input, args.out, args.mapping)
-    print("%d performances, %d objects -> %s" % (len(sequences), len(objects), args.out))
-    return 0
-
-
 # ---------------------------------------------------------------- parser
+def _subcommand(sub, name, func, help_text):
+    """The parser of one subcommand, bound to the function that runs it."""
+    p = sub.add_parser(name, help=help_text)
+    p.set_defaults(func=func)
+    return p
+
+
 def _add_build_command(sub):
-    p = sub.add_parser("build", help="build one graph YAML per action (+ decision.yaml)")
+    p = _subcommand(sub, "build", cmd_build, "build one graph YAML per action (+ decision.yaml)")
     p.add_argument("--master-sequences", metavar="FILE", help="actions from master sequences (generated training)")
     p.add_argument("--sequences", nargs="+", metavar="CSV", help="actions from labelled sequences (recordings), all "
                                                                  "used for training; with --master-sequences: both")
@@ -481,11 +475,10 @@ def _add_build_command(sub):
     evidence_cli.add_recogniser_option(p)
     _add_run_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
-    p.set_defaults(func=cmd_build)
 
 
 def _add_evaluate_command(sub):
-    p = sub.add_parser("evaluate", help="recognition figures (thesis protocol or recordings)")
+    p = _subcommand(sub, "evaluate", cmd_evaluate, "recognition figures (thesis protocol or recordings)")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--master-sequences", metavar="FILE", help="thesis protocol §15.2")
     src.add_argument("--train-sequences", metavar="CSV")
@@ -499,11 +492,10 @@ def _add_evaluate_command(sub):
     _add_run_options(p)
     _add_noise_options(p)
     p.add_argument("--json", metavar="OUT")
-    p.set_defaults(func=cmd_evaluate)
 
 
 def _add_evaluate_streams_command(sub):
-    p = sub.add_parser("evaluate-streams", help="consecutive actions and changes mid-action (graph batches)")
+    p = _subcommand(sub, "evaluate-streams", cmd_evaluate_streams, "consecutive actions and changes mid-action (graph batches)")
     p.add_argument("--master-sequences", metavar="FILE", required=True)
     p.add_argument("--streams", type=int, default=200, help="streams per mode (default 200)")
     p.add_argument("--period", type=float, default=10.0, help="seconds between batch starts (default 10)")
@@ -512,11 +504,10 @@ def _add_evaluate_streams_command(sub):
     _add_generation_options(p)
     _add_run_options(p)
     p.add_argument("--json", metavar="OUT")
-    p.set_defaults(func=cmd_evaluate_streams)
 
 
 def _add_plot_command(sub):
-    p = sub.add_parser("plot", help="PNG: max node values over one sequence, graph activation")
+    p = _subcommand(sub, "plot", cmd_plot, "PNG: max node values over one sequence, graph activation")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--graphs", metavar="DIR", help="graph YAMLs (and decision.yaml) from build")
     src.add_argument("--master-sequences", metavar="FILE")
@@ -535,11 +526,10 @@ def _add_plot_command(sub):
     g.add_argument("--rate", type=float)
     _add_matching_options(p)
     p.add_argument("--out", required=True, metavar="DIR")
-    p.set_defaults(func=cmd_plot)
 
 
 def _add_oracle_command(sub):
-    p = sub.add_parser("oracle", help="upper bound under noise: a Bayes oracle knowing the master sequences")
+    p = _subcommand(sub, "oracle", cmd_oracle, "upper bound under noise: a Bayes oracle knowing the master sequences")
     p.add_argument("--master-sequences", metavar="FILE", required=True)
     p.add_argument("--samples", type=int, default=100000, help="generated sequences per action (default 100000)")
     p.add_argument("--tests", type=int, default=1000, help="test sequences per action (default 1000)")
@@ -550,22 +540,20 @@ def _add_oracle_command(sub):
     g.add_argument("--spurious-events", type=float, default=0.0, metavar="P")
     g.add_argument("--confusion", metavar="FILE")
     p.add_argument("--json", metavar="OUT")
-    p.set_defaults(func=cmd_oracle)
 
 
 def _add_classifiers_command(sub):
-    p = sub.add_parser("classifiers", help="how far recordings' events separate the actions: standard "
+    p = _subcommand(sub, "classifiers", cmd_classifiers, "how far recordings' events separate the actions: standard "
                                           "classifiers, leave-one-group-out")
     p.add_argument("--sequences", metavar="CSV", required=True, help="labelled sequences")
     p.add_argument("--leave-one-group-out", metavar="COLUMN_OR_RULE", required=True,
                    help="a CSV column (subject) or regex:PATTERN on the sequence name")
     p.add_argument("--rate", type=float, default=DEFAULT_RATE_HZ, help="ticks per second (default 1)")
     p.add_argument("--json", metavar="OUT")
-    p.set_defaults(func=cmd_classifiers)
 
 
 def _add_bench_command(sub):
-    p = sub.add_parser("bench", help="update time against graphs and nodes (thesis Fig 15.3)")
+    p = _subcommand(sub, "bench", cmd_bench, "update time against graphs and nodes (thesis Fig 15.3)")
     p.add_argument("--json", metavar="OUT")
     p.add_argument("--png", metavar="OUT.png")
     p.add_argument("--max-graphs", type=int, default=1000)
@@ -573,30 +561,12 @@ def _add_bench_command(sub):
     p.add_argument("--repeats", type=int, default=200, help="timed updates per pool size (engine)")
     p.add_argument("--reference-repeats", type=int, default=5, help="timed updates per pool size (networkx)")
     p.add_argument("--seed", type=int, default=0)
-    p.set_defaults(func=cmd_bench)
 
-
-def _add_convert_kscgr_command(sub):
-    p = sub.add_parser("convert-kscgr", help="KSCGR relation intervals -> labelled-sequences CSV")
-    p.add_argument("--in", dest="input", required=True, metavar="DIR")
-    p.add_argument("--out", required=True, metavar="CSV")
-    p.set_defaults(func=cmd_convert_kscgr)
-
-
-
-def _add_convert_breakfast_command(sub):
-    p = sub.add_parser("convert-breakfast", help="Breakfast Actions sub-action segments -> labelled-sequences CSV "
-                                                "(one camera per performance)")
-    p.add_argument("--in", dest="input", required=True, metavar="DIR", help="folder holding segments.csv")
-    p.add_argument("--mapping", default=breakfast.MAPPING_FILE, metavar="YAML",
-                   help="sub-action -> '<object> present|moving' (default: the package's data/breakfast_mapping.yaml)")
-    p.add_argument("--out", required=True, metavar="CSV")
-    p.set_defaults(func=cmd_convert_breakfast)
 
 #: One function per subcommand, adding its parser; in the order ``a2sn --help`` lists them.
 COMMANDS = (_add_build_command, _add_evaluate_command, _add_evaluate_streams_command, _add_plot_command,
-            _add_oracle_command, _add_classifiers_command, _add_bench_command, _add_convert_kscgr_command,
-            _add_convert_breakfast_command, demonstrations.add_command)
+            _add_oracle_command, _add_classifiers_command, _add_bench_command, converters_cli.add_kscgr_command,
+            converters_cli.add_breakfast_command, demonstrations.add_command)
 
 
 def build_parser():
