@@ -98,7 +98,7 @@ def test_classifiers_print_the_early_decisions_of_the_early_baseline(tmp_path):
 @pytest.mark.parametrize("csv_path, rule, best_of_classifiers_margin", [(KSCGR, "subject", 0.04),
                                                                          (BREAKFAST, "split", 0.02)])
 def test_acceptance_on_the_shipped_recordings(csv_path, rule, best_of_classifiers_margin, tmp_path):
-    """The issue's acceptance: forced choice within the margin of the best standard classifier at
+    """On real recordings A2SN's forced choice is within the margin of the best standard classifier at
     25/50/75 % and at the end, FP <= 5 %, TP at least the early baseline's."""
     from a2sn.standard_classifiers import classifiers_protocol
     from a2sn.evidence_protocols import logo_protocol
