@@ -12,6 +12,7 @@
   <arg name="gui" default="false" doc="rviz and the live activation plotter"/>
   <arg name="plot_dir" default="" doc="action recognition writes activation PNGs here; empty: none"/>
   <arg name="a2sn_graphs" default="trained" doc="A2SN graphs shipped in a2sn/graphs: trained (evidence recogniser, every choice learned from the training sequences) | thesis (state graphs, alpha 5, beta 10)"/>
+  <arg name="a2sn_graphs_dir" default="$(find a2sn)/graphs/$(arg a2sn_graphs)" doc="A2SN graph directory; default: the shipped a2sn_graphs"/>
   <arg name="demo_json" default="" doc="non-empty: run the demo monitor, which ends the launch with a summary"/>
   <arg name="min_confidence" default="0.6" doc="A2SN events ignore object labels less confident than this"/>
   <arg name="camera_timeout" default="$(eval 0.5 if source == 'kinect2' else 2.0)" doc="dispatcher: a camera silent this long (s) is left out"/>

@@ -15,6 +15,7 @@
   <arg name="plot_dir" default="" doc="action recognition writes activation PNGs here; empty: none"/>
   <arg name="recognition_method" default="improved_reject" doc="object recogniser: improved_reject (hands and arms over the table: unknown) | improved | thesis"/>
   <arg name="a2sn_graphs" default="trained" doc="A2SN graphs shipped in a2sn/graphs: trained (evidence recogniser, every choice learned from the training sequences) | thesis (state graphs, alpha 5, beta 10)"/>
+  <arg name="a2sn_graphs_dir" default="$(find a2sn)/graphs/$(arg a2sn_graphs)" doc="A2SN graph directory (a2sn build, scripts/teach); default: the shipped a2sn_graphs"/>
   <arg name="recognition_model_dir" default="" doc="directory of model directories, one per recognition_method; empty: the models shipped in kitchen_recognition"/>
   <arg name="camera_timeout" default="$(eval 0.5 if source == 'kinect2' else 2.0)" doc="dispatcher: a camera silent this long (s) is left out"/>
   <arg name="demo_json" default="" doc="non-empty: run the demo monitor, which ends the launch with a summary"/>
