@@ -7,7 +7,7 @@ import sys
 
 SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src')
 # a2sn.sequences (the format) and the two small modules it is written with
-FORMAT_MODULES = {'a2sn', 'a2sn.sequences', 'a2sn.objects', 'a2sn.errors'}
+FORMAT_MODULES = {'a2sn', 'a2sn.sequences', 'a2sn.objects', 'a2sn.errors', 'a2sn.yaml_files'}  # yaml_files: the strict YAML reading
 
 
 def test_kitchen_sim_imports_only_the_master_sequences_format_of_a2sn():
