@@ -16,7 +16,7 @@ install(DIRECTORY config data graphs launch
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  add_rostest(test/action_recognition_coffee.test)
-  add_rostest(test/bad_input.test)
-  add_rostest(test/reload.test)
+  foreach(test action_recognition_coffee bad_input reload)
+    add_rostest(test/${test}.test)
+  endforeach()
 endif()

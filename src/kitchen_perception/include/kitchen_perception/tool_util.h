@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -85,6 +86,10 @@ private:
 
 /// Writes `text` to the file `path`; throws std::runtime_error "cannot write <path>".
 void writeFile(const std::string& path, const std::string& text);
+
+/// Runs a tool's `body` and returns its exit status; an exception becomes one line
+/// "NAME: what" on stderr and exit status 1.
+int runTool(const std::string& name, const std::function<int()>& body);
 
 /// A tqdm-like progress line on stderr.
 class Progress

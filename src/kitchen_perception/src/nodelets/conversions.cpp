@@ -77,6 +77,22 @@ Surface fromMsg(const kitchen_msgs::Surface& msg)
   return Surface::fromBox(toBox(msg.pose, msg.dimensions), static_cast<int>(msg.plane_index));
 }
 
+std::vector<Surface> fromMsg(const kitchen_msgs::SurfaceArray& msg)
+{
+  std::vector<Surface> surfaces;
+  for (const kitchen_msgs::Surface& s : msg.surfaces)
+    surfaces.push_back(fromMsg(s));
+  return surfaces;
+}
+
+std::vector<PlaneCoefficients> fromMsg(const kitchen_msgs::PlaneArray& msg)
+{
+  std::vector<PlaneCoefficients> coefficients;
+  for (const kitchen_msgs::Plane& p : msg.planes)
+    coefficients.emplace_back(p.coefficients[0], p.coefficients[1], p.coefficients[2], p.coefficients[3]);
+  return coefficients;
+}
+
 visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const std::vector<OrientedBox>& boxes,
                                            const std::string& ns, float r, float g, float b)
 {

@@ -43,11 +43,8 @@ class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<Objec
   void callback(const boost::shared_ptr<const CloudMsg>& cloud, const kitchen_msgs::SurfaceArray::ConstPtr& surfaces)
   {
     frame([&] {
-      std::vector<Surface> supports;
-      for (const kitchen_msgs::Surface& s : surfaces->surfaces)
-        supports.push_back(fromMsg(s));
       const Eigen::Vector3f viewpoint = cameraPosition(tf_buffer_, surfaces->header, camera_frame_);
-      const std::vector<Object> objects = segmentation_.segment(*cloud, supports, viewpoint);
+      const std::vector<Object> objects = segmentation_.segment(*cloud, fromMsg(*surfaces), viewpoint);
 
       kitchen_msgs::ObjectArray::Ptr out(new kitchen_msgs::ObjectArray);
       out->header = surfaces->header;

@@ -30,10 +30,7 @@ class SurfaceSegmentationNodelet : public kitchen_diagnostics::StageNodelet<Surf
   void callback(const boost::shared_ptr<const CloudMsg>& cloud, const kitchen_msgs::PlaneArray::ConstPtr& planes)
   {
     frame([&] {
-      std::vector<PlaneCoefficients> coefficients;
-      for (const kitchen_msgs::Plane& p : planes->planes)
-        coefficients.emplace_back(p.coefficients[0], p.coefficients[1], p.coefficients[2], p.coefficients[3]);
-      const std::vector<Surface> surfaces = segmentation_.segment(pcl::pcl_ptr(cloud), coefficients);
+      const std::vector<Surface> surfaces = segmentation_.segment(pcl::pcl_ptr(cloud), fromMsg(*planes));
 
       kitchen_msgs::SurfaceArray::Ptr out(new kitchen_msgs::SurfaceArray);
       out->header = planes->header;

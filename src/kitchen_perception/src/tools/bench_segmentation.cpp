@@ -198,8 +198,7 @@ std::string report(const Timings& t, const std::string& source, const kp::Cloud&
 
 int main(int argc, char** argv)
 {
-  try
-  {
+  return kp::tools::runTool("bench_segmentation", [&] {
     const kp::tools::Args args(argc, argv, { "help", "unorganized" });
     if (args.has("help"))
     {
@@ -221,10 +220,5 @@ int main(int argc, char** argv)
     if (args.has("json"))
       std::ofstream(args.get("json")) << json << "\n";
     return 0;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "bench_segmentation: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

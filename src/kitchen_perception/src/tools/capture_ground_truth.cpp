@@ -137,8 +137,7 @@ int main(int argc, char** argv)
   std::vector<char*> args_v;
   for (std::string& a : plain)
     args_v.push_back(a.data());
-  try
-  {
+  return kp::tools::runTool("capture_ground_truth", [&] {
     const kp::tools::Args args(static_cast<int>(args_v.size()), args_v.data());
     if (!args.has("input") || !args.has("out"))
     {
@@ -163,10 +162,5 @@ int main(int argc, char** argv)
       throw std::runtime_error(args.get("out") + ": cannot write");
     std::cerr << "capture_ground_truth: wrote " << kp::countFinite(*out) << " points to " << args.get("out") << "\n";
     return 0;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "capture_ground_truth: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -228,8 +228,7 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
 
 int main(int argc, char** argv)
 {
-  try
-  {
+  return kp::tools::runTool("evaluate_segmentation", [&] {
     const kp::tools::Args args(argc, argv);
     if (!args.has("mosd"))
     {
@@ -260,10 +259,5 @@ int main(int argc, char** argv)
     if (args.has("json"))
       std::ofstream(args.get("json")) << json << "\n";
     return 0;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "evaluate_segmentation: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

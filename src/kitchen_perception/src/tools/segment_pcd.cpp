@@ -30,8 +30,7 @@ void writeVector(kp::tools::Json& j, const char* key, const Eigen::Vector3f& v)
 
 int main(int argc, char** argv)
 {
-  try
-  {
+  return kp::tools::runTool("segment_pcd", [&] {
     const kp::tools::Args args(argc, argv);
     if (args.positional.size() != 1 || !args.has("json"))
     {
@@ -70,10 +69,5 @@ int main(int argc, char** argv)
       throw std::runtime_error(args.get("png") + ": cannot write");
     std::cerr << "segment_pcd: " << result.objects.size() << " objects\n";
     return 0;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "segment_pcd: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

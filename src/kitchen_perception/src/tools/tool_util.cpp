@@ -207,6 +207,19 @@ void writeFile(const std::string& path, const std::string& text)
     throw std::runtime_error("cannot write " + path);
 }
 
+int runTool(const std::string& name, const std::function<int()>& body)
+{
+  try
+  {
+    return body();
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << name << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
 Progress::Progress(const std::string& what, std::size_t total)
   : what_(what), total_(total), start_(std::chrono::steady_clock::now())
 {

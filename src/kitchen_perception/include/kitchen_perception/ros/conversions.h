@@ -8,8 +8,8 @@
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Vector3.h>
 #include <kitchen_msgs/Object.h>
-#include <kitchen_msgs/Plane.h>
-#include <kitchen_msgs/Surface.h>
+#include <kitchen_msgs/PlaneArray.h>
+#include <kitchen_msgs/SurfaceArray.h>
 #include <pcl_ros/point_cloud.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
@@ -32,6 +32,10 @@ kitchen_msgs::Surface toMsg(const Surface& surface);
 kitchen_msgs::Object toMsg(const Object& object, const std::string& camera);
 /// A Surface from its message (see Surface::fromBox).
 Surface fromMsg(const kitchen_msgs::Surface& msg);
+/// The surfaces of one frame.
+std::vector<Surface> fromMsg(const kitchen_msgs::SurfaceArray& msg);
+/// The plane coefficients (a, b, c, d of ax + by + cz + d = 0) of one frame.
+std::vector<PlaneCoefficients> fromMsg(const kitchen_msgs::PlaneArray& msg);
 
 /// One translucent CUBE marker per box (after a DELETEALL, so that boxes of
 /// earlier frames disappear), in namespace `ns`.
