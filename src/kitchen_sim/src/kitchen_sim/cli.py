@@ -13,18 +13,42 @@ from .simulator import Simulator
 def add_scene_arguments(parser):
     """Options shared by render, bench_render, record and sim_node."""
     parser.add_argument('--seed', type=int, default=0, help='scene seed: everything random derives from it')
-    parser.add_argument('--task', default='static', help="static, sequence or an action of the master sequences (coffee, cereals, cacao)")
+    parser.add_argument('--task', default='static',
+                        help="static, sequence, capture or an action of the master sequences (coffee, cereals, cacao)")
     parser.add_argument('--kitchen', default=DEFAULT_KITCHEN, help='kitchen YAML (default: config/kitchen.yaml)')
     parser.add_argument('--camera-config', default=DEFAULT_CAMERAS, help='cameras YAML (default: config/cameras.yaml)')
     parser.add_argument('--master-sequences', default=None, help='A2SN master sequences YAML (default: the a2sn package\'s)')
     parser.add_argument('--cameras', type=int, default=None, help='use only the first N cameras')
     parser.add_argument('--count', type=int, default=3, help='number of actions of a sequence task')
     parser.add_argument('--clean', action='store_true', help='no sensor noise')
+    parser.add_argument('--object', default=None,
+                        help='capture: the object alone on the table, turned by the hand (default: no object, '
+                             'the hand alone over the empty table: the reject class)')
+    parser.add_argument('--objects', default=None, help='static: the objects on the table, A,B,... (default: all)')
+
+
+def staged_objects(args):
+    """The object names of --object (capture) or --objects (static), None when not given."""
+    if args.object is not None and args.objects is not None:
+        raise ConfigError('give --object (capture) or --objects (static), not both')
+    if args.object is not None:
+        if args.task != 'capture':
+            raise ConfigError('--object is for --task capture')
+        return [args.object]
+    if args.objects is not None:
+        if args.task != 'static':
+            raise ConfigError('--objects is for --task static')
+        names = [name.strip() for name in args.objects.split(',') if name.strip()]
+        if not names:
+            raise ConfigError('--objects names no object')
+        return names
+    return None
 
 
 def simulator_from(args):
     return Simulator(args.seed, args.task, args.kitchen, args.camera_config, args.master_sequences,
-                     clean=True if args.clean else None, camera_count=args.cameras, sequence_count=args.count)
+                     clean=True if args.clean else None, camera_count=args.cameras, sequence_count=args.count,
+                     objects=staged_objects(args))
 
 
 def depth_colour(depth, near=1.2, far=3.6):

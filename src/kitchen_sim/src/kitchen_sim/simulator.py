@@ -22,13 +22,13 @@ class Simulator:
     """Everything is a function of (seed, time): frames can be rendered in any order."""
 
     def __init__(self, seed=0, task='static', kitchen=DEFAULT_KITCHEN, cameras=DEFAULT_CAMERAS,
-                 master_sequences=None, clean=None, camera_count=None, sequence_count=3):
+                 master_sequences=None, clean=None, camera_count=None, sequence_count=3, objects=None):
         self.seed = int(seed)
         self.task = task
         self.kitchen = Kitchen(kitchen)
         self.cameras = load_cameras(cameras, self.seed, camera_count)
         self.noise = NoiseModel(load_yaml(cameras).section('noise', required=False), clean)
-        self.timeline = build_timeline(self.kitchen, task, self.seed, master_sequences, sequence_count)
+        self.timeline = build_timeline(self.kitchen, task, self.seed, master_sequences, sequence_count, objects)
         self.person = Person(self.kitchen.person)
         self.shading = Shading()
         self.phases = np.random.default_rng([self.seed, ILLUMINATION_STREAM]).uniform(0, 2 * np.pi, 3)

@@ -27,7 +27,7 @@ from .person import Person
 
 TASK_STREAM = 2           # rng stream of the task script (see camera.CALIBRATION_STREAM)
 PRESENT, MOVING = 1, 2    # event kinds (DESIGN.md): event id = object id * 10 + kind
-TASKS = ('static', 'sequence')   # besides the actions of the master-sequences file
+TASKS = ('static', 'sequence', 'capture')   # besides the actions of the master-sequences file
 
 SceneState = collections.namedtuple('SceneState', 'time objects hand carried events action')
 """objects: {name: Pose}; hand: Pose or None (nobody there); carried: object name or None;
@@ -325,12 +325,18 @@ class Script:
         return self.timeline
 
 
-def static_scene(kitchen, task_objects, rng):
-    """Every object of the kitchen at a random non-overlapping pose on the table, nobody there."""
+def static_scene(kitchen, task_objects, rng, names=None):
+    """Every object of the kitchen (or those named) at a random non-overlapping pose on the table, nobody there;
+    the others stay on their shelves."""
+    unknown = sorted(set(names or ()) - set(kitchen.by_name))
+    if unknown:
+        raise ConfigError('%s: no object %s (known: %s)' % (kitchen.path, ', '.join(map(repr, unknown)),
+                                                          ', '.join(sorted(kitchen.by_name))))
+    placed = [obj for obj in kitchen.objects if names is None or obj.name in names]
     for _ in range(50):                       # a fresh layout when the random packing jams
         script = Script(kitchen, task_objects, rng)
         try:
-            for obj in sorted(kitchen.objects, key=lambda o: -o.footprint_radius):
+            for obj in sorted(placed, key=lambda o: -o.footprint_radius):
                 x, y = script._free_spot(obj.name, kitchen.static_region)
                 script.pose[obj.name] = kitchen.resting_pose(obj, x, y, rng.uniform(-np.pi, np.pi), kitchen.table_height)
                 script.on_table.append(obj.name)
@@ -338,19 +344,27 @@ def static_scene(kitchen, task_objects, rng):
             continue
         timeline = script.timeline
         timeline.keys = []
-        for obj in kitchen.objects:
+        for obj in placed:
             timeline.rests[obj.name] = [(-np.inf, script.pose[obj.name])]
             script._event(obj.name, PRESENT, -np.inf, np.inf)
         return timeline
     raise ConfigError('%s: the objects do not fit in placement.static_region' % kitchen.path)
 
 
-def build_timeline(kitchen, task, seed, master_sequences=None, count=3):
-    """The Timeline of task ('static', 'sequence' or an action of the master sequences) from the seed."""
+def build_timeline(kitchen, task, seed, master_sequences=None, count=3, objects=None):
+    """The Timeline of task ('static', 'sequence', 'capture' or an action of the master sequences) from the seed.
+
+    objects: the names a static scene puts on the table (None: all), the one object of a capture
+    (None: the hand alone over the empty table)."""
+    from .staging import capture_timeline
     rng = np.random.default_rng([seed, TASK_STREAM])
-    objects, generators = load_master_sequences(master_sequences)
+    task_objects, generators = load_master_sequences(master_sequences)
     if task == 'static':
-        return static_scene(kitchen, objects, rng)
+        return static_scene(kitchen, task_objects, rng, objects)
+    if task == 'capture':
+        if objects and len(objects) > 1:
+            raise ConfigError('a capture stages one object alone, not %d' % len(objects))
+        return capture_timeline(kitchen, task_objects, rng, objects[0] if objects else None)
     if task == 'sequence':
         actions = sorted(generators)
         chosen = [actions[i] for i in rng.choice(len(actions), size=count, replace=count > len(actions))]
@@ -358,7 +372,7 @@ def build_timeline(kitchen, task, seed, master_sequences=None, count=3):
         chosen = [task]
     else:
         raise ConfigError('unknown task %r (known: %s)' % (task, ', '.join(list(TASKS) + sorted(generators))))
-    script = Script(kitchen, objects, rng)
+    script = Script(kitchen, task_objects, rng)
     for action in chosen:
         script.action(action, generators[action])
     return script.finish()
