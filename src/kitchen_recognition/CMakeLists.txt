@@ -44,6 +44,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 # ROS-free library: descriptors, classifiers, recogniser, dataset reading, evaluation. It
 # reads PCD files with kitchen_perception's checked loader (its ROS-free library alone).
 add_library(${PROJECT_NAME}
+  src/lib/captured_view.cpp
   src/lib/classifiers.cpp
   src/lib/dataset.cpp
   src/lib/evaluation.cpp
@@ -65,6 +66,9 @@ foreach(tool train_recogniser evaluate_recognition bench_recognition)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
 endforeach()
+# Teaching an object: a bag or a running camera (a small roscpp subscriber) -> captured views.
+add_executable(capture_object src/tools/capture_object.cpp src/tools/live_camera.cpp)
+target_link_libraries(capture_object ${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
 
 # The nodelet: a thin ROS wrapper around Recogniser.
 add_library(${PROJECT_NAME}_nodelet src/nodelet/object_recognition_nodelet.cpp)
@@ -73,7 +77,7 @@ add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTE
 
 catkin_install_python(PROGRAMS scripts/make_recognition_dataset DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/record_recognition_bags DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS bench_recognition evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
+install(TARGETS bench_recognition capture_object evaluate_recognition ${PROJECT_NAME} ${PROJECT_NAME}_nodelet train_recogniser
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

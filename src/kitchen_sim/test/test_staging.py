@@ -21,7 +21,7 @@ def on_table(kitchen, pose):
 
 def test_a_capture_turns_the_object_alone_on_the_table_and_the_hand_comes_and_goes():
     timeline = build_timeline(KITCHEN, 'capture', seed=4, master_sequences=EXAMPLE_SEQUENCES, objects=['jamjar'])
-    assert CAPTURE_S <= timeline.duration <= CAPTURE_S + 10
+    assert timeline.duration == pytest.approx(CAPTURE_S)       # the issue allows 30 s of capture
     times = np.arange(0.0, timeline.duration, 0.2)
     yaws, hand_over_table = [], 0
     for t in times:

@@ -1,4 +1,5 @@
 #include "kitchen_recognition/dataset.h"
+#include "kitchen_recognition/recogniser.h"
 
 #include <kitchen_perception/pcd_file.h>
 
@@ -50,7 +51,8 @@ DatasetView readView(const std::filesystem::path& path)
     DatasetObject object;
     object.label = std::string(required(entry, "label", where));
     object.shape = shapeFromName(required(entry, "category", where));
-    if (object.shape == Shape::kUnknown)
+    // Only the reject class (captured hands) has no shape.
+    if (object.shape == Shape::kUnknown && object.label != kBackgroundLabel)
       throw std::runtime_error(where + ": object '" + object.label + "' has an unknown category");
     object.visibility = float(required(entry, "visibility", where));
     required(entry, "indices", where) >> object.indices;

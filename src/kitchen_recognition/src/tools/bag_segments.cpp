@@ -192,6 +192,7 @@ void forEachCameraFrame(const std::string& bag_path, const BagSegmentsOptions& o
       frame.segmentation_cpu_ms = cpuMs() - start;
       frame.cloud = result.clouds.cut;
       frame.viewpoint = result.world_from_camera.translation();
+      frame.world_from_camera = result.world_from_camera;
       for (const auto& b : boxes)
         frame.ground_truth_labels.push_back(b.label);
       for (auto& object : result.objects)

@@ -48,6 +48,7 @@ struct CameraFrame
   kitchen_perception::Cloud::ConstPtr cloud;  ///< world frame, cut, organized like the image
   Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  ///< registered camera position (world)
+  Eigen::Isometry3f world_from_camera = Eigen::Isometry3f::Identity();  ///< the registration
   std::vector<Segment> segments;
   std::vector<std::string> ground_truth_labels;  ///< every object of the ground truth, in its order
   bool icp_frame = false;  ///< the registration ran ICP on this frame

@@ -5,27 +5,35 @@
 #include "bag_segments.h"
 #include "tool_common.h"
 
+#include "kitchen_recognition/captured_view.h"
 #include "kitchen_recognition/dataset.h"
 #include "kitchen_recognition/recogniser.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 
 using namespace kitchen_recognition;
 
 namespace
 {
 const char* const kUsage =
-    "(--dataset DIR | --bags FILE...) --out MODEL_DIR [--method thesis|improved (default)] [--views N]\n"
+    "(--dataset DIR | --bags FILE... | --captures DIR... [--base MODEL_DIR]) --out MODEL_DIR\n"
+    "  [--method thesis|improved (default; with --base: its method)] [--views N]\n"
     "  [--min-visibility F] [--seed S] [--perception-params YAML] [--reference-dir DIR|none] [--min-fraction F]\n"
     "  [--background-views N]\n"
     "  --dataset DIR          views of make_recognition_dataset (the simulator's id-buffer masks)\n"
     "  --bags FILE...         kitchen_sim bags: kitchen_perception's segments, each named by the ground-truth\n"
     "                         box holding most of it; non-objects (arm, hand) are left out\n"
-    "  --views N              training views per object (default 30, thesis Table 14.3)\n"
+    "  --captures DIR...      capture_object's views (no ground truth): every view is used; the views of\n"
+    "                         --name unknown (a hand alone) train the reject class\n"
+    "  --base MODEL_DIR       keep the objects of this model (the views under MODEL_DIR/training) and add the\n"
+    "                         captured ones\n"
+    "  --views N              dataset, bags: training views per object (default 30, thesis Table 14.3)\n"
     "  --min-visibility F     dataset: skip objects less visible than this fraction (default 0.5)\n"
     "  --min-fraction F       bags: a segment is an object when this fraction of it lies in the object's box\n"
     "                         (default 0.8: no arm or neighbour in the training samples)\n"
@@ -57,7 +65,8 @@ std::map<std::string, std::vector<T>> draw(std::map<std::string, std::vector<T>>
 }
 
 std::size_t fromDataset(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
-                        std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
+                        std::vector<LabelledView>& objects, std::size_t& skipped, Order& order,
+                        std::vector<CapturedView>& training)
 {
   const float min_visibility = float(options.number("min-visibility", 0.5));
   const std::vector<DatasetView> views = readDataset(options.get("dataset"));
@@ -86,6 +95,7 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
         objects.push_back({ ObjectView(*cloud, object.indices, views[v].up, Eigen::Vector3f::Zero(),
                                        recogniser.viewParams()),
                             object.label, object.shape });
+        training.push_back(capturedView(views[v], object, *cloud));
       }
       catch (const InputError&)
       {
@@ -94,6 +104,46 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
     }
   }
   return candidates.size();
+}
+
+/// Captured views and the base model's training views, each used once.
+std::size_t fromCaptures(const tools::Options& options, const Recogniser& recogniser, std::vector<LabelledView>& objects,
+                         std::size_t& skipped, Order& order, std::vector<CapturedView>& training)
+{
+  std::vector<std::string> dirs = options.list("captures");
+  if (options.has("base"))
+    dirs.insert(dirs.begin(), trainingViewsDir(options.get("base")));
+  std::set<std::string> labels;
+  for (CapturedView& view : readCapturedViews(dirs))
+    try
+    {
+      objects.push_back({ ObjectView(*view.cloud, view.indices, view.up, Eigen::Vector3f::Zero(),
+                                     recogniser.viewParams()),
+                          view.label, view.shape });
+      order.emplace(view.label, order.size());
+      labels.insert(view.label);
+      training.push_back(std::move(view));
+    }
+    catch (const InputError&)
+    {
+      ++skipped;
+    }
+  return labels.size();
+}
+
+/// The method of --method, else of the --base model (which must load), else improved.
+Recogniser untrained(const tools::Options& options)
+{
+  std::string method = options.get("method", "improved");
+  if (options.has("base"))
+  {
+    const Recogniser base = Recogniser::load(options.get("base"));
+    if (!std::filesystem::is_directory(trainingViewsDir(options.get("base"))))
+      throw std::runtime_error(options.get("base") + ": no training/ directory: the views a model was trained on "
+                               "are kept only by train_recogniser --dataset or --captures");
+    method = options.get("method", base.method());
+  }
+  return Recogniser::forMethod(method);
 }
 
 std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
@@ -157,10 +207,12 @@ int main(int argc, char** argv)
 {
   const tools::Options options(argc, argv, kUsage,
                                { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
-                                 "reference-dir", "min-fraction", "background-views" },
-                               {}, { "bags" });
-  if (options.has("dataset") == options.has("bags"))
-    options.fail("give exactly one of --dataset and --bags");
+                                 "reference-dir", "min-fraction", "background-views", "base" },
+                               {}, { "bags", "captures" });
+  if (int(options.has("dataset")) + int(options.has("bags")) + int(options.has("captures")) != 1)
+    options.fail("give exactly one of --dataset, --bags and --captures");
+  if (options.has("base") && !options.has("captures"))
+    options.fail("--base goes with --captures");
   const int views_per_object = int(options.number("views", 30));
   if (views_per_object < 2)
     options.fail("--views must be at least 2");
@@ -168,20 +220,22 @@ int main(int argc, char** argv)
   cv::setNumThreads(1);
   try
   {
-    Recogniser recogniser = Recogniser::forMethod(options.get("method", "improved"));
+    Recogniser recogniser = untrained(options);
     std::vector<LabelledView> objects;
+    std::vector<CapturedView> training;  // kept beside the model (not for --bags)
     std::size_t skipped = 0;
     Order order;
-    const std::size_t classes = options.has("bags") ?
-                                    fromBags(options, recogniser, views_per_object, objects, skipped, order) :
-                                    fromDataset(options, recogniser, views_per_object, objects, skipped, order);
+    const std::size_t classes =
+        options.has("bags")     ? fromBags(options, recogniser, views_per_object, objects, skipped, order) :
+        options.has("captures") ? fromCaptures(options, recogniser, objects, skipped, order, training) :
+                                  fromDataset(options, recogniser, views_per_object, objects, skipped, order, training);
     std::stable_sort(objects.begin(), objects.end(),
                      [&](const LabelledView& a, const LabelledView& b) { return order[a.label] < order[b.label]; });
     std::cout << "train_recogniser: method " << recogniser.method() << ", " << objects.size() << " objects of "
               << classes << " classes (" << skipped << " too small)\n";
     const double start = tools::nowMs();
     recogniser.train(objects);
-    recogniser.save(options.get("out"));
+    saveModel(recogniser, training, options.get("out"));
     std::cout << "train_recogniser: trained in " << (tools::nowMs() - start) / 1000 << " s -> "
               << options.get("out") << "\n";
   }

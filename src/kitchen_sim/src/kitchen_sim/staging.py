@@ -15,9 +15,11 @@ from .tasks import PRESENT, Script
 
 CAPTURE_S = 30.0          # default length of a capture: what the recogniser needs, kept short
 REST_S = (1.0, 2.0)       # the object left alone between turns
+TURN_S = 3.6              # reach, turn and set down, retract (the hand's motions below)
 TURN_DEG = 75.0           # the largest turn at one time
 SHIFT_M = 0.12            # the largest move of the object at one time
-HAND_HOVER_M = (0.04, 0.30)   # the hand over the empty table: heights above the worktop
+HAND_HOVER_M = (0.04, 0.30)   # the hand over the empty table: heights above the worktop, up to 4 points
+                              # of up to 2 s each, then back to its rest
 
 
 def capture_timeline(kitchen, task_objects, rng, name=None, duration=CAPTURE_S):
@@ -47,7 +49,7 @@ def _turns(script, name, duration):
     script.pose[name] = place(centre, yaw)
     script.timeline.rests[name] = [(-np.inf, script.pose[name])]
     script.on_table.append(name)
-    while script.now < duration:
+    while script.now + REST_S[1] + TURN_S < duration - 1.0:
         script._wait_until(script.now + rng.uniform(*REST_S))
         script._pick(name)
         offset = script._grasp_start[1]
@@ -60,6 +62,7 @@ def _turns(script, name, duration):
         script._move(final, 0.3)
         script._release(name)
         script._retract(final)
+    script._wait_until(duration - 1.0)       # finish() adds the last second
     script._event(name, PRESENT, -np.inf, np.inf)
     script.on_table.remove(name)
 
@@ -68,7 +71,7 @@ def _hover(script, duration):
     """The hand visits random points over the worktop, sometimes dropping back to its rest."""
     kitchen, rng, person = script.kitchen, script.rng, script.person
     x0, x1, y0, y1 = kitchen.static_region
-    while script.now < duration:
+    while script.now + 4 * 2.0 + 1.0 + REST_S[1] < duration - 1.0:
         for _ in range(rng.integers(2, 5)):
             target = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1),
                                kitchen.table_height + rng.uniform(*HAND_HOVER_M)])
@@ -78,3 +81,4 @@ def _hover(script, duration):
             script._wait_until(script.now + rng.uniform(0.0, 0.6))
         script._move(person.rest_pose(script.hand.t[0]), 1.0)
         script._wait_until(script.now + rng.uniform(*REST_S))
+    script._wait_until(duration - 1.0)
