@@ -110,6 +110,7 @@ void forEachLiveFrame(int argc, char** argv, const std::string& camera, const Ba
         {
           failure = e.what();
         }
+        last_cloud = ros::WallTime::now();  // silence counts from the end of the work (ICP takes seconds)
       });
   ros::WallRate rate(100);
   while (ros::ok() && frames < max_frames && failure.empty())

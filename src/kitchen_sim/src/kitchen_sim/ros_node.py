@@ -116,7 +116,8 @@ def main():
         sim = Simulator(param('seed', 0), param('task', 'coffee'), param('kitchen', '') or DEFAULT_KITCHEN,
                         param('camera_config', '') or DEFAULT_CAMERAS, param('master_sequences', '') or None,
                         clean=param('clean', False), camera_count=param('cameras', 0) or None,
-                        sequence_count=param('count', 3))
+                        sequence_count=param('count', 3),
+                        objects=[n.strip() for n in str(param('objects', '')).split(',') if n.strip()] or None)
         dropout = param('dropout', None)
         dropout = Dropout(dropout, [c.name for c in sim.cameras]) if dropout else None
     except ConfigError as error:
