@@ -13,6 +13,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>boost</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
@@ -20,20 +21,22 @@
   <depend>kitchen_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
-  <depend>message_filters</depend>
   <depend>nodelet</depend>
   <depend>pcl_conversions</depend>
   <depend>pcl_ros</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
 
   <test_depend>kitchen_rgbd</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
 

@@ -7,7 +7,8 @@
   <arg name="action" default="/kitchen/action" doc="output kitchen_msgs/ActionState"/>
   <arg name="graphs_dir" default="" doc="directory of graph YAMLs; empty: build from master_sequences"/>
   <arg name="master_sequences" default="$(find a2sn)/config/master_sequences.yaml"/>
-  <arg name="train_params" default="false" doc="learn alpha, beta and edge weights when building"/>
+  <arg name="recogniser" default="" doc="when building: evidence (graphs pooling every training sequence) or states (the thesis's); empty: evidence unless train_params"/>
+  <arg name="train_params" default="false" doc="states recogniser: learn alpha, beta and edge weights when building"/>
   <arg name="rate_hz" default="1.0" doc="A2SN update (and publishing) rate"/>
   <arg name="plot_dir" default="" doc="write max_values.png there every 5 s; empty: no plotter"/>
   <arg name="min_confidence" default="0.0" doc="ignore detections whose label confidence is below this"/>
@@ -22,6 +23,7 @@
     <param name="master_sequences" value="$(arg master_sequences)"/>  <!-- used when graphs_dir is empty -->
     <param name="train" value="5"/>  <!-- training sequences per action when building -->
     <param name="seed" value="0"/>
+    <param name="recogniser" value="$(arg recogniser)"/>
     <param name="train_params" value="$(arg train_params)"/>
     <param name="rate_hz" value="$(arg rate_hz)"/>
     <!-- alpha, beta, decay: unset = decision.yaml of graphs_dir, else the thesis's 5, 10, 0.9 -->
@@ -29,25 +31,14 @@
     <param name="max_batch_age_s" value="120.0"/>
     <param name="plot_dir" value="$(arg plot_dir)"/>
     <param name="plot_rate_hz" value="0.2"/>
-    <!-- Input checks (a2sn.input_check): frames in another frame or with more objects are dropped -->
+    <!-- Input checks (a2sn.message_check): frames in another frame or with more objects are dropped -->
     <param name="frame_id" value="world"/>  <!-- empty: any frame -->
     <param name="max_objects" value="300"/>
 
-    <!-- Event extraction (a2sn.events.EventExtractor) -->
+    <!-- Event extraction (a2sn.events.EventExtractor): config/events.yaml, two of its values from args -->
     <rosparam param="labels" command="load" file="$(find a2sn)/config/labels.yaml"/>
-    <param name="confirm_frames" value="$(arg confirm_frames)"/>  <!-- frames to confirm present / moving -->
-    <param name="lost_s" value="2.0"/>  <!-- unseen this long: no longer present -->
-    <param name="move_m" value="0.05"/>  <!-- horizontal displacement that means moving -->
-    <param name="lift_m" value="0.03"/>  <!-- vertical displacement that means moving -->
-    <param name="still_m" value="0.02"/>  <!-- stays within this ... -->
-    <param name="still_s" value="1.0"/>  <!-- ... this long: no longer moving -->
+    <rosparam command="load" file="$(find a2sn)/config/events.yaml"/>
+    <param name="confirm_frames" value="$(arg confirm_frames)"/>
     <param name="min_confidence" value="$(arg min_confidence)"/>
-    <!-- Only objects inside the table volume count (world frame, kitchen_sim's worktop):
-         [min_x, max_x, min_y, max_y, min_z, max_z]; shelves and the floor are outside. -->
-    <rosparam param="region">[-1.0, 1.0, -0.4, 0.4, 0.85, 1.6]</rosparam>
-    <!-- Objects become present only resting on the table top (world z, metres): the arm and
-         hand over the table are not taken for objects. Unset support_z: no such check. -->
-    <param name="support_z" value="0.90"/>
-    <param name="support_m" value="0.03"/>
   </node>
 </launch>

@@ -83,13 +83,11 @@ Shape majorityShape(const std::vector<CapturedView>& views, const std::string& m
   return kShapes[std::size_t(winner)];
 }
 
-std::vector<CapturedView> collect(const tools::Options& options, int argc, char** argv, const std::string& label,
-                                  Tally& tally)
+std::vector<CapturedView> collect(const tools::Args& args, int argc, char** argv, const std::string& label,
+                                  int max_frames, Tally& tally)
 {
-  tools::BagSegmentsOptions source;
-  source.perception_params = options.get("perception-params", "");
-  source.reference_dir = options.get("reference-dir", "");
-  const int max_frames = int(options.number("frames", options.has("camera") ? 150 : 1e9));
+  // No ground truth to label the segments with: the labelling's fraction is unused.
+  const tools::BagSegmentsOptions source = tools::bagSegmentsOptions(args, SegmentLabellingParams().min_fraction);
   std::vector<CapturedView> views;
   auto visit = [&](const tools::CameraFrame& frame) {
     if (tally.frames >= max_frames)
@@ -114,10 +112,10 @@ std::vector<CapturedView> collect(const tools::Options& options, int argc, char*
       ++tally.no_segment;
     }
   };
-  if (options.has("camera"))
-    tools::forEachLiveFrame(argc, argv, options.get("camera"), source, max_frames, visit);
+  if (args.has("camera"))
+    tools::forEachLiveFrame(argc, argv, args.required("camera"), source, max_frames, visit);
   else
-    for (const std::string& bag : options.list("bag"))
+    for (const std::string& bag : args.list("bag"))
       tools::forEachCameraFrame(bag, source, visit);
   return views;
 }
@@ -125,26 +123,27 @@ std::vector<CapturedView> collect(const tools::Options& options, int argc, char*
 
 int main(int argc, char** argv)
 {
-  const tools::Options options(argc, argv, kUsage,
-                               { "name", "camera", "out", "frames", "shape", "model", "min-views", "perception-params",
-                                 "reference-dir" },
-                               {}, { "bag" });
-  const std::string name = options.get("name"), out = options.get("out");
-  if (options.has("bag") == options.has("camera"))
-    options.fail("give exactly one of --bag and --camera");
+  const tools::Args args(argc, argv, kUsage,
+                         { "name", "camera", "out", "frames", "shape", "model", "min-views", "perception-params",
+                           "reference-dir" },
+                         {}, { "bag" });
+  const std::string name = args.required("name"), out = args.required("out");
+  if (args.has("bag") == args.has("camera"))
+    args.fail("give exactly one of --bag and --camera");
   if (name.empty() || name.find_first_of("/ ") != std::string::npos || name == kBackgroundLabel)
-    options.fail("--name must be one word (no '/', no space; not '" + std::string(kBackgroundLabel) + "')");
-  const Shape given_shape = shapeFromName(options.get("shape", "none"));
-  if (options.has("shape") && given_shape == Shape::kUnknown)
-    options.fail("--shape must be box or cylinder");
-  const int min_views = int(options.number("min-views", 20));
+    args.fail("--name must be one word (no '/', no space; not '" + std::string(kBackgroundLabel) + "')");
+  const Shape given_shape = shapeFromName(args.get("shape", "none"));
+  if (args.has("shape") && given_shape == Shape::kUnknown)
+    args.fail("--shape must be box or cylinder");
+  const int min_views = int(args.number("min-views", 20));
+  const int max_frames = int(args.number("frames", args.has("camera") ? 150 : 1e9));
   // The reject class: what the recogniser says `unknown` for.
   const std::string label = name == kUnknownLabel ? kBackgroundLabel : name;
   try
   {
     requireNewDirectory(out);
     Tally tally;
-    std::vector<CapturedView> views = typicalHeight(collect(options, argc, argv, label, tally), tally);
+    std::vector<CapturedView> views = typicalHeight(collect(args, argc, argv, label, max_frames, tally), tally);
     const std::string summary = std::to_string(tally.frames) + " camera frames: " + std::to_string(views.size()) +
                                 " views, skipped " + std::to_string(tally.no_segment) + " without a segment, " +
                                 std::to_string(tally.several) + " with several, " + std::to_string(tally.other_size) +
@@ -154,7 +153,7 @@ int main(int argc, char** argv)
     std::string reason = "--shape";
     Shape shape = given_shape;
     if (label != kBackgroundLabel && shape == Shape::kUnknown)
-      shape = majorityShape(views, options.get("model", ros::package::getPath("kitchen_recognition") + "/models/improved"),
+      shape = majorityShape(views, args.get("model", ros::package::getPath("kitchen_recognition") + "/models/improved"),
                             reason);
     for (auto& v : views)
       v.shape = label == kBackgroundLabel ? Shape::kUnknown : shape;

@@ -1,8 +1,6 @@
 #include "live_camera.h"
 
-#include <kitchen_perception/pcd_file.h>
 #include <pcl_conversions/pcl_conversions.h>
-#include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/transform_listener.h>
@@ -18,40 +16,14 @@ namespace
 {
 namespace kp = kitchen_perception;
 constexpr double kSilenceS = 10;  // a camera that sends nothing this long is not running
-
-Eigen::Isometry3f toEigen(const geometry_msgs::Transform& t)
-{
-  Eigen::Isometry3f e = Eigen::Isometry3f::Identity();
-  e.translation() = Eigen::Vector3f(float(t.translation.x), float(t.translation.y), float(t.translation.z));
-  e.linear() = Eigen::Quaternionf(float(t.rotation.w), float(t.rotation.x), float(t.rotation.y), float(t.rotation.z))
-                   .normalized()
-                   .toRotationMatrix();
-  return e;
-}
-
-std::unique_ptr<kp::Pipeline> cameraPipeline(const BagSegmentsOptions& options, const std::string& camera,
-                                             const Eigen::Isometry3f& world_from_optical)
-{
-  kp::PipelineParams params;
-  params.load(options.perception_params.empty() ?
-                  ros::package::getPath("kitchen_perception") + "/config/default.yaml" :
-                  options.perception_params);
-  auto pipeline = std::make_unique<kp::Pipeline>(params);
-  pipeline->registrar().setInitialTransform(world_from_optical);
-  if (options.reference_dir != "none")
-  {
-    const std::string dir = options.reference_dir.empty() ?
-                                ros::package::getPath("kitchen_bringup") + "/config/ground_truth" :
-                                options.reference_dir;
-    pipeline->registrar().setGroundTruth(*kp::loadPcd(dir + "/" + camera + ".pcd"));
-  }
-  return pipeline;
-}
 }  // namespace
 
 void forEachLiveFrame(int argc, char** argv, const std::string& camera, const BagSegmentsOptions& options,
                       int max_frames, const std::function<void(const CameraFrame&)>& visit)
 {
+  const BagSegmentsOptions filled = withDefaults(options);
+  kp::PipelineParams params;
+  params.load(filled.perception_params);
   ros::init(argc, argv, "capture_object", ros::init_options::AnonymousName);
   ros::NodeHandle nh;
   tf2_ros::Buffer tf_buffer;
@@ -65,9 +37,9 @@ void forEachLiveFrame(int argc, char** argv, const std::string& camera, const Ba
     last_cloud = ros::WallTime::now();
     if (!pipeline)
     {
-      const auto t = tf_buffer.lookupTransform(options.world_frame, msg->header.frame_id, msg->header.stamp,
-                                               ros::Duration(2.0));
-      pipeline = cameraPipeline(options, camera, toEigen(t.transform));
+      // The camera's mounting is static: the latest transform, once it has come.
+      tf_buffer.canTransform(filled.world_frame, msg->header.frame_id, ros::Time(0), ros::Duration(2.0));
+      pipeline = cameraPipeline(params, filled, tf_buffer, camera, msg->header.frame_id);
       first = msg->header.stamp;
     }
     auto cloud = std::make_shared<kp::Cloud>();
@@ -102,13 +74,9 @@ void forEachLiveFrame(int argc, char** argv, const std::string& camera, const Ba
         {
           on_cloud(msg);
         }
-        catch (const tf2::TransformException& e)
+        catch (const std::exception& e)  // no transform, a reference cloud that does not load
         {
-          failure = topic + ": no transform " + options.world_frame + " -> " + msg->header.frame_id + ": " + e.what();
-        }
-        catch (const std::exception& e)  // a reference cloud or parameter file that does not load
-        {
-          failure = e.what();
+          failure = topic + ": " + e.what();
         }
         last_cloud = ros::WallTime::now();  // silence counts from the end of the work (ICP takes seconds)
       });

@@ -1,7 +1,8 @@
 // train_recogniser: trains the shape and colour models of one method on the
-// labelled objects of a make_recognition_dataset directory, or on
+// labelled objects of a make_recognition_dataset directory, on
 // kitchen_perception's segments of kitchen_sim bags labelled from the
-// simulator's ground truth, and writes them.
+// simulator's ground truth, or on capture_object's views (added to a base
+// model's), and writes them.
 #include "bag_segments.h"
 #include "tool_common.h"
 
@@ -64,12 +65,12 @@ std::map<std::string, std::vector<T>> draw(std::map<std::string, std::vector<T>>
   return candidates;
 }
 
-std::size_t fromDataset(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+std::size_t fromDataset(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
                         std::vector<LabelledView>& objects, std::size_t& skipped, Order& order,
                         std::vector<CapturedView>& training)
 {
-  const float min_visibility = float(options.number("min-visibility", 0.5));
-  const std::vector<DatasetView> views = readDataset(options.get("dataset"));
+  const float min_visibility = float(args.number("min-visibility", 0.5));
+  const std::vector<DatasetView> views = readDataset(args.required("dataset"));
   // Draw the training objects of each label at random among the dataset's views.
   std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> candidates;
   for (std::size_t v = 0; v < views.size(); ++v)
@@ -81,7 +82,7 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
         candidates[object.label].emplace_back(v, o);
     }
   std::map<std::size_t, std::vector<std::size_t>> chosen;  // view -> objects
-  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(args.number("seed", 0))))
     for (const auto& [v, o] : list)
       chosen[v].push_back(o);
   for (const auto& [v, object_indices] : chosen)
@@ -107,12 +108,12 @@ std::size_t fromDataset(const tools::Options& options, const Recogniser& recogni
 }
 
 /// Captured views and the base model's training views, each used once.
-std::size_t fromCaptures(const tools::Options& options, const Recogniser& recogniser, std::vector<LabelledView>& objects,
+std::size_t fromCaptures(const tools::Args& args, const Recogniser& recogniser, std::vector<LabelledView>& objects,
                          std::size_t& skipped, Order& order, std::vector<CapturedView>& training)
 {
-  std::vector<std::string> dirs = options.list("captures");
-  if (options.has("base"))
-    dirs.insert(dirs.begin(), trainingViewsDir(options.get("base")));
+  std::vector<std::string> dirs = args.list("captures");
+  if (args.has("base"))
+    dirs.insert(dirs.begin(), trainingViewsDir(args.required("base")));
   std::set<std::string> labels;
   for (CapturedView& view : readCapturedViews(dirs))
     try
@@ -132,33 +133,32 @@ std::size_t fromCaptures(const tools::Options& options, const Recogniser& recogn
 }
 
 /// The method of --method, else of the --base model (which must load), else improved.
-Recogniser untrained(const tools::Options& options)
+Recogniser untrained(const tools::Args& args)
 {
-  std::string method = options.get("method", "improved");
-  if (options.has("base"))
+  std::string method = args.get("method", "improved");
+  if (args.has("base"))
   {
-    const Recogniser base = Recogniser::load(options.get("base"));
-    if (!std::filesystem::is_directory(trainingViewsDir(options.get("base"))))
-      throw std::runtime_error(options.get("base") + ": no training/ directory: the views a model was trained on "
+    const std::string base_dir = args.required("base");
+    const Recogniser base = Recogniser::load(base_dir);
+    if (!std::filesystem::is_directory(trainingViewsDir(base_dir)))
+      throw std::runtime_error(base_dir + ": no training/ directory: the views a model was trained on "
                                "are kept only by train_recogniser --dataset or --captures");
-    method = options.get("method", base.method());
+    method = args.get("method", base.method());
   }
   return Recogniser::forMethod(method);
 }
 
-std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser, int views_per_object,
+std::size_t fromBags(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
                      std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
 {
-  tools::BagSegmentsOptions bag_options;
-  bag_options.perception_params = options.get("perception-params", "");
-  bag_options.reference_dir = options.get("reference-dir", "");
-  bag_options.labelling.min_fraction = float(options.number("min-fraction", 0.8));
+  // No arm or neighbour in the training samples: 80 % of a segment in its object's box.
+  const tools::BagSegmentsOptions bag_options = tools::bagSegmentsOptions(args, 0.8f);
   // Views are small (the object's points only), so every candidate is kept
   // and the draw happens at the end.
   std::map<std::string, std::vector<std::shared_ptr<LabelledView>>> candidates, rejects;
   std::size_t background = 0, frames = 0;
-  const int background_views = int(options.number("background-views", 0));
-  for (const std::string& bag : options.list("bags"))
+  const int background_views = int(args.number("background-views", 0));
+  for (const std::string& bag : args.list("bags"))
     tools::forEachCameraFrame(bag, bag_options, [&](const tools::CameraFrame& frame) {
       ++frames;
       for (const auto& label : frame.ground_truth_labels)
@@ -192,11 +192,11 @@ std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser
   for (const auto& [label, list] : rejects)
     std::cout << ", " << list.size() << " of them for the reject class";
   std::cout << "\n";
-  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(candidates, views_per_object, unsigned(args.number("seed", 0))))
     for (const auto& view : list)
       objects.push_back(*view);
   order.emplace(kBackgroundLabel, order.size());  // the reject class last
-  for (const auto& [label, list] : draw(rejects, background_views, unsigned(options.number("seed", 0))))
+  for (const auto& [label, list] : draw(rejects, background_views, unsigned(args.number("seed", 0))))
     for (const auto& view : list)
       objects.push_back(*view);
   return candidates.size() + rejects.size();
@@ -205,39 +205,39 @@ std::size_t fromBags(const tools::Options& options, const Recogniser& recogniser
 
 int main(int argc, char** argv)
 {
-  const tools::Options options(argc, argv, kUsage,
-                               { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
-                                 "reference-dir", "min-fraction", "background-views", "base" },
-                               {}, { "bags", "captures" });
-  if (int(options.has("dataset")) + int(options.has("bags")) + int(options.has("captures")) != 1)
-    options.fail("give exactly one of --dataset, --bags and --captures");
-  if (options.has("base") && !options.has("captures"))
-    options.fail("--base goes with --captures");
-  const int views_per_object = int(options.number("views", 30));
+  const tools::Args args(argc, argv, kUsage,
+                         { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
+                           "reference-dir", "min-fraction", "background-views", "base" },
+                         {}, { "bags", "captures" });
+  if (int(args.has("dataset")) + int(args.has("bags")) + int(args.has("captures")) != 1)
+    args.fail("give exactly one of --dataset, --bags and --captures");
+  if (args.has("base") && !args.has("captures"))
+    args.fail("--base goes with --captures");
+  const int views_per_object = int(args.number("views", 30));
   if (views_per_object < 2)
-    options.fail("--views must be at least 2");
-  options.get("out");
+    args.fail("--views must be at least 2");
+  args.required("out");
   cv::setNumThreads(1);
   try
   {
-    Recogniser recogniser = untrained(options);
+    Recogniser recogniser = untrained(args);
     std::vector<LabelledView> objects;
     std::vector<CapturedView> training;  // kept beside the model (not for --bags)
     std::size_t skipped = 0;
     Order order;
     const std::size_t classes =
-        options.has("bags")     ? fromBags(options, recogniser, views_per_object, objects, skipped, order) :
-        options.has("captures") ? fromCaptures(options, recogniser, objects, skipped, order, training) :
-                                  fromDataset(options, recogniser, views_per_object, objects, skipped, order, training);
+        args.has("bags")     ? fromBags(args, recogniser, views_per_object, objects, skipped, order) :
+        args.has("captures") ? fromCaptures(args, recogniser, objects, skipped, order, training) :
+                               fromDataset(args, recogniser, views_per_object, objects, skipped, order, training);
     std::stable_sort(objects.begin(), objects.end(),
                      [&](const LabelledView& a, const LabelledView& b) { return order[a.label] < order[b.label]; });
     std::cout << "train_recogniser: method " << recogniser.method() << ", " << objects.size() << " objects of "
               << classes << " classes (" << skipped << " too small)\n";
     const double start = tools::nowMs();
     recogniser.train(objects);
-    saveModel(recogniser, training, options.get("out"));
+    saveModel(recogniser, training, args.required("out"));
     std::cout << "train_recogniser: trained in " << (tools::nowMs() - start) / 1000 << " s -> "
-              << options.get("out") << "\n";
+              << args.required("out") << "\n";
   }
   catch (const std::exception& e)
   {
