@@ -44,6 +44,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 # ROS-free library: descriptors, classifiers, recogniser, dataset reading, evaluation. It
 # reads PCD files with kitchen_perception's checked loader (its ROS-free library alone).
 add_library(${PROJECT_NAME}
+  src/lib/captured_view.cpp
   src/lib/classifiers.cpp
   src/lib/dataset.cpp
   src/lib/evaluation.cpp
@@ -70,6 +71,9 @@ foreach(tool bench_recognition evaluate_recognition train_recogniser)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
 endforeach()
+# Teaching an object: a bag or a running camera (a small roscpp subscriber) -> captured views.
+add_executable(capture_object src/tools/capture_object.cpp src/tools/live_camera.cpp)
+target_link_libraries(capture_object ${PROJECT_NAME}_tools ${PROJECT_NAME} ${catkin_LIBRARIES})
 
 # The nodelet: a thin ROS wrapper around Recogniser.
 add_library(${PROJECT_NAME}_nodelet src/nodelet/object_recognition_nodelet.cpp)
@@ -77,7 +81,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS bench_recognition evaluate_recognition train_recogniser
+install(TARGETS bench_recognition capture_object evaluate_recognition train_recogniser
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

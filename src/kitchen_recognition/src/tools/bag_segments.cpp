@@ -29,6 +29,15 @@ BagSegmentsOptions bagSegmentsOptions(const kp::tools::Args& args, float default
   return options;
 }
 
+BagSegmentsOptions withDefaults(BagSegmentsOptions options)
+{
+  if (options.perception_params.empty())
+    options.perception_params = ros::package::getPath("kitchen_perception") + "/config/default.yaml";
+  if (options.reference_dir.empty())
+    options.reference_dir = ros::package::getPath("kitchen_bringup") + "/config/ground_truth";
+  return options;
+}
+
 std::string cameraOf(const std::string& topic)
 {
   const std::size_t start = topic.find_first_not_of('/');
@@ -106,17 +115,6 @@ namespace
 bool endsWith(const std::string& s, const std::string& suffix)
 {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-/// The options with their defaults filled in: the package's perception parameters and
-/// kitchen_bringup's reference clouds.
-BagSegmentsOptions withDefaults(BagSegmentsOptions options)
-{
-  if (options.perception_params.empty())
-    options.perception_params = ros::package::getPath("kitchen_perception") + "/config/default.yaml";
-  if (options.reference_dir.empty())
-    options.reference_dir = ros::package::getPath("kitchen_bringup") + "/config/ground_truth";
-  return options;
 }
 
 /// One camera's segmentation state across frames (ICP on the first frames) and the
@@ -245,6 +243,7 @@ private:
     frame.segmentation_cpu_ms = cpuMs() - start;
     frame.cloud = result.clouds.cut;
     frame.viewpoint = result.world_from_camera.translation();
+    frame.world_from_camera = result.world_from_camera;
     for (const auto& b : boxes_)
       frame.ground_truth_labels.push_back(b.label);
     for (auto& object : result.objects)

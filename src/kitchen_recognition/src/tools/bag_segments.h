@@ -53,6 +53,7 @@ struct CameraFrame
   kitchen_perception::Cloud::ConstPtr cloud;  ///< world frame, cut, organized like the image
   Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  ///< registered camera position (world)
+  Eigen::Isometry3f world_from_camera = Eigen::Isometry3f::Identity();  ///< the registration
   std::vector<Segment> segments;
   std::vector<std::string> ground_truth_labels;  ///< every object of the ground truth, in its order
   bool icp_frame = false;  ///< the registration ran ICP on this frame
@@ -62,6 +63,9 @@ struct CameraFrame
 
 /// The bag options of the tools' --perception-params, --reference-dir and --min-fraction.
 BagSegmentsOptions bagSegmentsOptions(const kitchen_perception::tools::Args& args, float default_min_fraction);
+/// The options with their defaults filled in: kitchen_perception's config/default.yaml and
+/// kitchen_bringup's reference clouds (config/ground_truth).
+BagSegmentsOptions withDefaults(BagSegmentsOptions options);
 
 /// Calls `visit` for every camera frame of `bag`, in time order. Throws
 /// std::runtime_error for an unreadable bag, missing transforms or reference

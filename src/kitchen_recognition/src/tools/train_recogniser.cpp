@@ -1,31 +1,40 @@
 // train_recogniser: trains the shape and colour models of one method on the
-// labelled objects of a make_recognition_dataset directory, or on
+// labelled objects of a make_recognition_dataset directory, on
 // kitchen_perception's segments of kitchen_sim bags labelled from the
-// simulator's ground truth, and writes them.
+// simulator's ground truth, or on capture_object's views (added to a base
+// model's), and writes them.
 #include "bag_segments.h"
 #include "tool_common.h"
 
+#include "kitchen_recognition/captured_view.h"
 #include "kitchen_recognition/dataset.h"
 #include "kitchen_recognition/recogniser.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 
 using namespace kitchen_recognition;
 
 namespace
 {
 const char* const kUsage =
-    "(--dataset DIR | --bags FILE...) --out MODEL_DIR [--method thesis|improved (default)] [--views N]\n"
+    "(--dataset DIR | --bags FILE... | --captures DIR... [--base MODEL_DIR]) --out MODEL_DIR\n"
+    "  [--method thesis|improved (default; with --base: its method)] [--views N]\n"
     "  [--min-visibility F] [--seed S] [--perception-params YAML] [--reference-dir DIR|none] [--min-fraction F]\n"
     "  [--background-views N]\n"
     "  --dataset DIR          views of make_recognition_dataset (the simulator's id-buffer masks)\n"
     "  --bags FILE...         kitchen_sim bags: kitchen_perception's segments, each named by the ground-truth\n"
     "                         box holding most of it; non-objects (arm, hand) are left out\n"
-    "  --views N              training views per object (default 30, thesis Table 14.3)\n"
+    "  --captures DIR...      capture_object's views (no ground truth): every view is used; the views of\n"
+    "                         --name unknown (a hand alone) train the reject class\n"
+    "  --base MODEL_DIR       keep the objects of this model (the views under MODEL_DIR/training) and add the\n"
+    "                         captured ones\n"
+    "  --views N              dataset, bags: training views per object (default 30, thesis Table 14.3)\n"
     "  --min-visibility F     dataset: skip objects less visible than this fraction (default 0.5)\n"
     "  --min-fraction F       bags: a segment is an object when this fraction of it lies in the object's box\n"
     "                         (default 0.8: no arm or neighbour in the training samples)\n"
@@ -57,7 +66,8 @@ std::map<std::string, std::vector<T>> draw(std::map<std::string, std::vector<T>>
 }
 
 std::size_t fromDataset(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
-                        std::vector<LabelledView>& objects, std::size_t& skipped, Order& order)
+                        std::vector<LabelledView>& objects, std::size_t& skipped, Order& order,
+                        std::vector<CapturedView>& training)
 {
   const float min_visibility = float(args.number("min-visibility", 0.5));
   const std::vector<DatasetView> views = readDataset(args.required("dataset"));
@@ -86,6 +96,7 @@ std::size_t fromDataset(const tools::Args& args, const Recogniser& recogniser, i
         objects.push_back({ ObjectView(*cloud, object.indices, views[v].up, Eigen::Vector3f::Zero(),
                                        recogniser.viewParams()),
                             object.label, object.shape });
+        training.push_back(capturedView(views[v], object, *cloud));
       }
       catch (const InputError&)
       {
@@ -94,6 +105,47 @@ std::size_t fromDataset(const tools::Args& args, const Recogniser& recogniser, i
     }
   }
   return candidates.size();
+}
+
+/// Captured views and the base model's training views, each used once.
+std::size_t fromCaptures(const tools::Args& args, const Recogniser& recogniser, std::vector<LabelledView>& objects,
+                         std::size_t& skipped, Order& order, std::vector<CapturedView>& training)
+{
+  std::vector<std::string> dirs = args.list("captures");
+  if (args.has("base"))
+    dirs.insert(dirs.begin(), trainingViewsDir(args.required("base")));
+  std::set<std::string> labels;
+  for (CapturedView& view : readCapturedViews(dirs))
+    try
+    {
+      objects.push_back({ ObjectView(*view.cloud, view.indices, view.up, Eigen::Vector3f::Zero(),
+                                     recogniser.viewParams()),
+                          view.label, view.shape });
+      order.emplace(view.label, order.size());
+      labels.insert(view.label);
+      training.push_back(std::move(view));
+    }
+    catch (const InputError&)
+    {
+      ++skipped;
+    }
+  return labels.size();
+}
+
+/// The method of --method, else of the --base model (which must load), else improved.
+Recogniser untrained(const tools::Args& args)
+{
+  std::string method = args.get("method", "improved");
+  if (args.has("base"))
+  {
+    const std::string base_dir = args.required("base");
+    const Recogniser base = Recogniser::load(base_dir);
+    if (!std::filesystem::is_directory(trainingViewsDir(base_dir)))
+      throw std::runtime_error(base_dir + ": no training/ directory: the views a model was trained on "
+                               "are kept only by train_recogniser --dataset or --captures");
+    method = args.get("method", base.method());
+  }
+  return Recogniser::forMethod(method);
 }
 
 std::size_t fromBags(const tools::Args& args, const Recogniser& recogniser, int views_per_object,
@@ -155,10 +207,12 @@ int main(int argc, char** argv)
 {
   const tools::Args args(argc, argv, kUsage,
                          { "dataset", "out", "method", "views", "min-visibility", "seed", "perception-params",
-                           "reference-dir", "min-fraction", "background-views" },
-                         {}, { "bags" });
-  if (args.has("dataset") == args.has("bags"))
-    args.fail("give exactly one of --dataset and --bags");
+                           "reference-dir", "min-fraction", "background-views", "base" },
+                         {}, { "bags", "captures" });
+  if (int(args.has("dataset")) + int(args.has("bags")) + int(args.has("captures")) != 1)
+    args.fail("give exactly one of --dataset, --bags and --captures");
+  if (args.has("base") && !args.has("captures"))
+    args.fail("--base goes with --captures");
   const int views_per_object = int(args.number("views", 30));
   if (views_per_object < 2)
     args.fail("--views must be at least 2");
@@ -166,20 +220,22 @@ int main(int argc, char** argv)
   cv::setNumThreads(1);
   try
   {
-    Recogniser recogniser = Recogniser::forMethod(args.get("method", "improved"));
+    Recogniser recogniser = untrained(args);
     std::vector<LabelledView> objects;
+    std::vector<CapturedView> training;  // kept beside the model (not for --bags)
     std::size_t skipped = 0;
     Order order;
-    const std::size_t classes = args.has("bags") ?
-                                    fromBags(args, recogniser, views_per_object, objects, skipped, order) :
-                                    fromDataset(args, recogniser, views_per_object, objects, skipped, order);
+    const std::size_t classes =
+        args.has("bags")     ? fromBags(args, recogniser, views_per_object, objects, skipped, order) :
+        args.has("captures") ? fromCaptures(args, recogniser, objects, skipped, order, training) :
+                               fromDataset(args, recogniser, views_per_object, objects, skipped, order, training);
     std::stable_sort(objects.begin(), objects.end(),
                      [&](const LabelledView& a, const LabelledView& b) { return order[a.label] < order[b.label]; });
     std::cout << "train_recogniser: method " << recogniser.method() << ", " << objects.size() << " objects of "
               << classes << " classes (" << skipped << " too small)\n";
     const double start = tools::nowMs();
     recogniser.train(objects);
-    recogniser.save(args.required("out"));
+    saveModel(recogniser, training, args.required("out"));
     std::cout << "train_recogniser: trained in " << (tools::nowMs() - start) / 1000 << " s -> "
               << args.required("out") << "\n";
   }
