@@ -9,22 +9,22 @@ from a2sn.errors import A2SNError
 from a2sn.sequences import load_labelled_sequences
 
 HEADER = "recording,person,camera,activity,segment,start_frame,end_frame\n"
+
+def performance(person, camera, activity, segments):
+    """segments.csv rows of one recording: (sub-action, start frame, end frame) each."""
+    recording = "%s_%s_%s_%s" % (person, camera, person, activity)
+    return "".join("%s,%s,%s,%s,%s,%d,%d\n" % (recording, person, camera, activity, name, start, end)
+                   for name, start, end in segments)
+
+
 # P16 made tea, filmed by two cameras whose annotations differ slightly; P30 made juice.
-SEGMENTS = HEADER + """P16_webcam01_P16_tea,P16,webcam01,tea,SIL,0,9
-P16_webcam01_P16_tea,P16,webcam01,tea,take_cup,10,39
-P16_webcam01_P16_tea,P16,webcam01,tea,add_teabag,40,69
-P16_webcam01_P16_tea,P16,webcam01,tea,pour_water,70,149
-P16_webcam01_P16_tea,P16,webcam01,tea,SIL,150,164
-P16_cam01_P16_tea,P16,cam01,tea,take_cup,0,29
-P16_cam01_P16_tea,P16,cam01,tea,add_teabag,30,59
-P16_cam01_P16_tea,P16,cam01,tea,pour_water,60,149
-P16_cam01_P16_tea,P16,cam01,tea,stir_tea,150,179
-P16_cam01_P16_tea,P16,cam01,tea,SIL,180,194
-P30_cam02_P30_juice,P30,cam02,juice,take_knife,0,14
-P30_cam02_P30_juice,P30,cam02,juice,cut_orange,15,44
-P30_cam02_P30_juice,P30,cam02,juice,squeeze_orange,45,89
-P30_cam02_P30_juice,P30,cam02,juice,pour_juice,90,104
-"""
+SEGMENTS = HEADER + performance("P16", "webcam01", "tea", [
+    ("SIL", 0, 9), ("take_cup", 10, 39), ("add_teabag", 40, 69), ("pour_water", 70, 149), ("SIL", 150, 164)]) \
+    + performance("P16", "cam01", "tea", [
+        ("take_cup", 0, 29), ("add_teabag", 30, 59), ("pour_water", 60, 149), ("stir_tea", 150, 179),
+        ("SIL", 180, 194)]) \
+    + performance("P30", "cam02", "juice", [
+        ("take_knife", 0, 14), ("cut_orange", 15, 44), ("squeeze_orange", 45, 89), ("pour_juice", 90, 104)])
 
 
 @pytest.fixture
