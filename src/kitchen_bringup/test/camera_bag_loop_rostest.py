@@ -28,6 +28,7 @@ class CameraBagLoop(unittest.TestCase):
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         cls.stamps, cls.first_after_loop, cls.pose_found = [], [], []
         cls.recognition = {}
+        cls.stage_drops = {}  # every stage's dropped frames, to name the one that lost a loop's first frames
         cls.done, cls.status_after_done = threading.Event(), threading.Event()
 
         def on_objects(msg):
@@ -42,8 +43,12 @@ class CameraBagLoop(unittest.TestCase):
 
         def on_diagnostics(msg):
             for status in msg.status:
+                values = {v.key: v.value for v in status.values}
+                if values.get('dropped frames', '0') != '0':
+                    cls.stage_drops[status.name] = '%s (last: %s)' % (values['dropped frames'],
+                                                                       values.get('last dropped frame'))
                 if status.name == cls.status_name:
-                    cls.recognition = {v.key: v.value for v in status.values}
+                    cls.recognition = values
                     if cls.done.is_set():
                         cls.status_after_done.set()
 
@@ -53,9 +58,10 @@ class CameraBagLoop(unittest.TestCase):
         cls.status_after_done.wait(timeout=10.0)  # published every second: counts the frames seen
         bag_start = min(cls.stamps) if cls.stamps else None
         cls.loop_start_offsets = [t - bag_start for t in cls.first_after_loop]
-        print('%d frames, loops restarted %s s after the bag start, recognition status %s, pose found %d of %d'
-              % (len(cls.stamps), ['%.1f' % t for t in cls.loop_start_offsets], cls.recognition,
-                 sum(cls.pose_found), len(cls.pose_found)))
+        print('%d frames, loops restarted %s s after the bag start, recognition status %s, pose found %d of %d, '
+              'stages that dropped frames: %s' % (len(cls.stamps), ['%.1f' % t for t in cls.loop_start_offsets],
+                                                  cls.recognition, sum(cls.pose_found), len(cls.pose_found),
+                                                  cls.stage_drops or 'none'))
 
     def test_the_bag_looped(self):
         self.assertTrue(self.finished, 'loops seen in the output: %d' % len(self.first_after_loop))
@@ -68,7 +74,8 @@ class CameraBagLoop(unittest.TestCase):
     def test_each_loop_is_recognised_from_its_first_frames(self):
         self.assertTrue(self.first_after_loop)
         for offset in self.loop_start_offsets:
-            self.assertLess(offset, 2.0, 'the first frames of a loop were not recognised')
+            self.assertLess(offset, 2.0, 'the first frames of a loop were not recognised; stages that dropped frames: %s'
+                            % (self.stage_drops or 'none'))
 
     def test_the_camera_pose_is_found_at_the_stamps_of_the_new_run(self):
         self.assertTrue(self.pose_found)

@@ -7,6 +7,7 @@
   <arg name="world_frame" default="world" doc="frame of the outputs, z up"/>
   <arg name="manager" default="$(arg camera)_manager" doc="nodelet manager name (global)"/>
   <arg name="start_manager" default="true" doc="false to load into a manager started elsewhere"/>
+  <arg name="worker_threads" default="8" doc="threads of the manager: at least one per stage loaded into it"/>
   <arg name="respawn" default="true" doc="restart a manager that dies; its nodelets' loaders see the broken bond, exit and load them again"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
@@ -15,6 +16,10 @@
          after the first frees and then serves them from the heap, which keeps the peak of the
          clouds ever in flight at once as resident memory. -->
     <env name="MALLOC_MMAP_THRESHOLD_" value="1048576"/>
+    <!-- A thread per stage (nodelet's default is one per core): a slow stage, such as the ICP
+         of the first frames, then never holds back the image decoding of a bag, whose lag
+         made depth_image_proc's exact pairing drop the first frames after a jump of the stamps. -->
+    <param name="num_worker_threads" value="$(arg worker_threads)"/>
   </node>
 
   <group ns="$(arg camera)">
