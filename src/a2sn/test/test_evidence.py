@@ -19,9 +19,10 @@ def chain(name, action, events, gap=2.0, length=1.0):
     return Sequence(name, action, [(e, i * gap, i * gap + length) for i, e in enumerate(events)])
 
 
-def model_of(sequences, smoothing=1.0, order_weight=0.0, threshold=0.9, duration_weight=0.0):
+def model_of(sequences, smoothing=1.0, order_weight=0.0, threshold=0.9, duration_weight=0.0, burstiness=0.0):
     """``threshold``: the log-odds margin of a decision."""
-    return EvidenceModel(build_graphs(sequences, DT), smoothing, order_weight, duration_weight, threshold)
+    return EvidenceModel(build_graphs(sequences, DT), smoothing, order_weight, duration_weight, threshold,
+                         burstiness=burstiness)
 
 
 def test_an_order_no_training_sequence_had_is_still_recognised():
@@ -48,6 +49,27 @@ def test_repeats_are_evidence_of_the_action_that_repeats():
     once, _ = model.run(chain("t1", "a", [12, 22]), DT)
     often, _ = model.run(chain("t2", "a", [12, 12, 12, 22]), DT)
     assert often[-1, 0] > once[-1, 0] + 0.2
+
+
+def test_with_burstiness_a_burst_of_one_event_does_not_outweigh_the_first_onsets():
+    # 31 is twice as frequent in b: ten repeats of it in one performance are not ten observations
+    train = [chain("a1", "a", [11, 31]), chain("a2", "a", [11, 21]), chain("b1", "b", [41, 31, 31])]
+    test = chain("t", "a", [11] + [31] * 10)
+    p_a = [model_of(train, burstiness=w).run(test, DT)[0][-1, 0] for w in (0.0, 0.1, 0.3, 1.0)]
+    assert p_a[0] < 0.05 and all(np.diff(p_a) > 0.1) and p_a[-1] > 0.5
+    # first onsets weigh as much as without burstiness
+    first = [model_of(train, burstiness=w).run(chain("t", "a", [11, 31]), DT)[0][-1] for w in (0.0, 1.0)]
+    assert first[0] == pytest.approx(first[1])
+
+
+@pytest.mark.parametrize("order_weight", [0.0, 0.5])
+def test_the_bursty_evidence_of_each_onset_is_a_probability_over_the_next_events(order_weight):
+    train = [chain("a", "a", [11, 21, 11]), chain("b", "b", [21, 31, 31, 41])]
+    model = model_of(train, order_weight=order_weight, burstiness=0.1)
+    seen = {11: 2, 21: 1, 31: 0, 41: 0}  # a sequence 11, 21, 11 so far; unseen events: none of them
+    events = list(seen) + [999]
+    gains = model.gains([11] * len(events), events, [seen.get(e, 0) for e in events], [3] * len(events))
+    assert np.exp(gains).sum(axis=0) == pytest.approx(np.ones(2))
 
 
 def test_the_time_an_event_is_active_is_evidence_with_a_duration_weight():
@@ -83,6 +105,27 @@ def test_fit_learns_to_use_the_order_when_only_the_order_tells_the_actions_apart
     assert selection["chosen"]["accuracy_at_end"] > 0.9
 
 
+def bursty_data(rng, n_per_action):
+    """Each performance: its action's events once each, and a burst (4-9 repeats) of an event
+    both actions handle, a little more often the one of its own action."""
+    seqs = []
+    for i in range(n_per_action):
+        for action, own, burst in (("a", [11, 21, 31], [71, 71, 81]), ("b", [31, 41, 51], [81, 81, 71])):
+            events = [int(e) for e in rng.permutation(own)]
+            at = int(rng.integers(1, 3))
+            events[at:at] = [int(rng.choice(burst))] * int(rng.integers(4, 10))
+            seqs.append(chain("%s%d" % (action, i), action, events))
+    return seqs
+
+
+def test_fit_discounts_repeats_when_performances_are_bursty(rng):
+    model, selection = fit(bursty_data(rng, 12), DT)
+    chosen = selection["chosen"]
+    multinomial = next(c for c in selection["candidates"] if c["burstiness"] == 0 and all(
+        c[k] == chosen[k] for k in ("smoothing", "order_weight", "duration_weight")))
+    assert model.burstiness > 0 and chosen["objective"] > multinomial["objective"]
+
+
 def test_fit_keeps_the_validation_false_positives_within_the_bound(rng):
     # half of the sequences of each action look like the other action: decisions must wait
     seqs = order_only_data(rng, 10) + [chain("x%d" % i, "a", [41, 31, 21, 11]) for i in range(3)]
@@ -99,10 +142,11 @@ def test_fit_on_held_out_groups_never_validates_on_a_training_group(rng):
     assert selection["n_folds"] == 3 and selection["n_validation"] == len(seqs)
 
 
-def test_the_node_runner_decides_as_the_offline_run_does():
+@pytest.mark.parametrize("burstiness", [0.0, 0.3])
+def test_the_node_runner_decides_as_the_offline_run_does(burstiness):
     train = [chain("a1", "a", [11, 21, 31]), chain("a2", "a", [21, 11, 31]), chain("b", "b", [41, 21, 51])]
-    model = model_of(train, order_weight=0.5, threshold=0.8)
-    test = chain("t", "a", [21, 41, 11, 31])
+    model = model_of(train, order_weight=0.5, threshold=0.8, duration_weight=0.03, burstiness=burstiness)
+    test = chain("t", "a", [21, 41, 11, 31, 21, 21, 41])
     posteriors, decisions = model.run(test, DT)
     runner = EvidenceRunner(model, DT, period_s=float("inf"), max_age_s=1e9)
     online = [(runner.tick(active), runner.values[0].copy()) for active in test.active_per_tick(DT)]

@@ -36,6 +36,15 @@ def test_build_from_recordings_writes_a_loadable_evidence_directory(built):
     assert params == {"rate_hz": 1.0} and model.threshold > 0
 
 
+def test_the_burstiness_is_kept_and_a_directory_written_before_it_loads_without_it(built):
+    decision = yaml.safe_load((built / "decision.yaml").read_text())
+    assert load_model_dir(str(built))[0].burstiness == decision["burstiness"]
+    rewrite(built / "decision.yaml", lambda d: d.update(burstiness=0.3))
+    assert load_model_dir(str(built))[0].burstiness == 0.3
+    rewrite(built / "decision.yaml", lambda d: d.pop("burstiness"))
+    assert load_model_dir(str(built))[0].burstiness == 0.0
+
+
 @pytest.mark.parametrize("source", ["shipped directory", "built at start"])
 def test_the_node_recognises_a_coffee_task_with_the_evidence_recogniser(source):
     model, params = (load_graphs(graphs_dir=SHIPPED) if source == "shipped directory" else
@@ -68,6 +77,8 @@ def rewrite(path, change):
     ("decision.yaml", lambda d: d.pop("threshold"), "missing key 'threshold'"),
     ("decision.yaml", lambda d: d.update(threshold=-1), "threshold must be a number in"),
     ("decision.yaml", lambda d: d.update(order_weight=2), "order_weight must be a number in"),
+    ("decision.yaml", lambda d: d.update(burstiness=-0.1), "burstiness must be a number in"),
+    ("decision.yaml", lambda d: d.update(burstiness="0.1"), "burstiness must be a number in"),
     ("decision.yaml", lambda d: d.update(smoothing="1"), "smoothing must be a number"),
     ("decision.yaml", lambda d: d.update(rate_hz=0), "rate must be"),
     ("tea.yaml", lambda d: d.update(format="a2sn-graph/1"), "not an evidence graph"),

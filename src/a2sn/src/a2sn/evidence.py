@@ -15,16 +15,23 @@ activation-spreading form but pools the evidence of all its training sequences:
   events of all graphs, an unseen event counted as one more). A missing event costs nothing,
   an event rare in the action costs much, an unusual order costs more the more the
   action's recordings agree on their order;
+- repeats are bursty (``burstiness`` w): a performance that handled an object once tends to
+  handle it again whatever the action, so a repeat is weaker evidence than a first onset.
+  P(e | action) becomes the Polya (Dirichlet-compound) predictive
+  (P(e | action) + w c_e) / (1 + w n), c_e the onsets of e seen so far in the sequence, n all
+  of them; w = 0 is the multinomial (every repeat counts in full). Without it naive evidence
+  piles up over a recording's dozens of repeats, wrong actions reach a high confidence late,
+  and the threshold that keeps them out holds back the early decisions;
 - the graphs' values are log-likelihoods, so their softmax is the posterior of each action
   given the onsets so far (uniform prior). An action is recognised while its posterior is at
   least the calibrated threshold (calibration.py).
 
-Every number is chosen on the training sequences alone (evidence_training.fit): ``s`` and ``mu`` by the
+Every number is chosen on the training sequences alone (evidence_training.fit): ``s``, ``mu``, ``w`` by the
 forced-choice accuracy at 25/50/75 % and at the end and the early true positives on
 validation folds held out of the training sequences (nested cross-validation: inner
 leave-one-group-out, or stratified folds), the threshold for at most 5 % false positives on
 the same held-out sequences. The objective is the mean forced-choice accuracy + TP - 0.25 EDT
-(training.py's weight of the EDT). mu = 0 is naive Bayes over the onsets.
+(training.py's weight of the EDT). mu = w = 0 is naive Bayes over the onsets.
 
 Onsets of a labelled sequence are its intervals' starts (a repeat is a new interval, even
 one right after the last); the node, which sees only the events active in each tick, takes
@@ -32,6 +39,7 @@ an event active now and not in the tick before as an onset (``new_onsets``).
 """
 import math
 from collections import Counter
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -45,10 +53,41 @@ def new_onsets(previous_active, active):
     return sorted(set(active) - set(previous_active))
 
 
+def repeats_so_far(events):
+    """(c, n) per onset of ``events``: the onsets of the same event before it, and all before it."""
+    seen, repeats = Counter(), []
+    for e in events:
+        repeats.append(seen[e])
+        seen[e] += 1
+    return np.array(repeats, dtype=float), np.arange(len(repeats), dtype=float)
+
+
 def onsets_per_tick(sequence, dt):
     """[(tick, event)] of the onsets of ``sequence``: each interval's start, in the tick it
     falls in, in the order they start (as baseline.NaiveBayes reads them)."""
     return [(int(math.floor(iv.start / dt)), iv.event) for iv in sequence.intervals]
+
+
+@dataclass(frozen=True)
+class Observed:
+    """What a labelled sequence shows the recogniser offline, as arrays (``observe``): training
+    runs each validation sequence under every candidate, so it is worked out once."""
+    n_ticks: int
+    onset_ticks: np.ndarray  # (onsets,) the tick of each onset, in order
+    events: np.ndarray  # (onsets,) their events
+    repeats: np.ndarray  # (onsets,) onsets of the same event before each
+    n_before: np.ndarray  # (onsets,) all onsets before each
+    active_ticks: np.ndarray  # (pairs,) tick of each (tick, event active in it) pair
+    active_events: np.ndarray  # (pairs,) its event
+
+
+def observe(sequence, dt):
+    onsets = onsets_per_tick(sequence, dt)
+    events = [e for _, e in onsets]
+    active = [(k, e) for k, tick in enumerate(sequence.active_per_tick(dt)) for e in tick]
+    return Observed(sequence.n_ticks(dt), np.array([k for k, _ in onsets], dtype=int), np.array(events, dtype=int),
+                    *repeats_so_far(events), np.array([k for k, _ in active], dtype=int),
+                    np.array([e for _, e in active], dtype=int))
 
 
 class EvidenceGraph:
@@ -79,17 +118,20 @@ class EvidenceGraph:
 
 
 class EvidenceModel:
-    """The graphs of all actions with their weights for one smoothing ``s`` and order weight ``mu``."""
+    """The graphs of all actions with their weights for one smoothing ``s``, order weight ``mu``,
+    duration weight ``nu`` and burstiness ``w``."""
 
-    def __init__(self, graphs, smoothing, order_weight, duration_weight=0.0, threshold=None, objects=None):
+    def __init__(self, graphs, smoothing, order_weight, duration_weight=0.0, threshold=None, objects=None,
+                 burstiness=0.0):
         if not graphs:
             raise ValueError("no graphs")
         self.graphs = sorted(graphs, key=lambda g: g.action)
         self.actions = [g.action for g in self.graphs]
         self.smoothing, self.order_weight, self.threshold = float(smoothing), float(order_weight), threshold
-        self.duration_weight = float(duration_weight)
+        self.duration_weight, self.burstiness = float(duration_weight), float(burstiness)
         self.objects = list(objects) if objects is not None else None
         self.vocabulary = sorted(set().union(*(g.events for g in self.graphs)))
+        self._sorted_vocabulary = np.array(self.vocabulary, dtype=int)
         self._index = {e: i for i, e in enumerate(self.vocabulary)}
         self.weights = self._weights()
         self.per_second = self._per_second()
@@ -110,19 +152,30 @@ class EvidenceModel:
         return dt * self.per_second[:, [self._target(e) for e in active]].sum(axis=1)
 
     def _weights(self):
-        """(graphs, sources, targets) log weights; sources: the events, "unseen", START; targets:
-        the events, "unseen" (an event no graph saw)."""
+        """(graphs, sources, targets) log weights of first onsets; sources: the events, "unseen",
+        START; targets: the events, "unseen" (an event no graph saw). Keeps P(e | action) and
+        P(e | source, action) for the repeats (``gains``)."""
         v, s, mu = len(self.vocabulary), self.smoothing, self.order_weight
         unigram = np.zeros((len(self.graphs), v + 1))
         pairs = np.zeros((len(self.graphs), v + 2, v + 1))
         for g, graph in enumerate(self.graphs):
-            for e, c in graph.onsets.items():
-                unigram[g, self._index[e]] = c
-            for (src, dst), c in graph.transitions.items():
-                pairs[g, self._source(src), self._index[dst]] = c
-        p_event = (unigram + s) / (unigram.sum(axis=1, keepdims=True) + s * (v + 1))
-        p_next = (pairs + s) / (pairs.sum(axis=2, keepdims=True) + s * (v + 1))
-        return np.log(mu * p_next + (1.0 - mu) * p_event[:, None, :])
+            unigram[g, self._targets(list(graph.onsets))] = list(graph.onsets.values())
+            if graph.transitions:
+                sources, targets = np.array(list(graph.transitions), dtype=int).T
+                pairs[g, self._sources(sources), self._targets(targets)] = list(graph.transitions.values())
+        self.p_event = (unigram + s) / (unigram.sum(axis=1, keepdims=True) + s * (v + 1))
+        self.p_next = (pairs + s) / (pairs.sum(axis=2, keepdims=True) + s * (v + 1))
+        return np.log(mu * self.p_next + (1.0 - mu) * self.p_event[:, None, :])
+
+    def gains(self, sources, events, repeats, n_before):
+        """(onsets, graphs) values gained by onsets of ``events`` after ``sources`` (START for
+        none), ``repeats`` and ``n_before`` the onsets seen before each (repeats_so_far)."""
+        src, dst = self._sources(sources), self._targets(events)
+        if not self.burstiness:
+            return self.weights[:, src, dst].T
+        w, mu = self.burstiness, self.order_weight
+        bursty = (self.p_event[:, dst] + w * np.asarray(repeats)) / (1.0 + w * np.asarray(n_before))
+        return np.log(mu * self.p_next[:, src, dst] + (1.0 - mu) * bursty).T
 
     def _target(self, event):
         return self._index.get(event, len(self.vocabulary))
@@ -130,32 +183,47 @@ class EvidenceModel:
     def _source(self, event):
         return len(self.vocabulary) + 1 if event == START else self._target(event)
 
-    def step(self, source, event):
-        """The value each graph gains when ``event`` starts after ``source`` (START for none)."""
-        return self.weights[:, self._source(source), self._target(event)]
+    def _targets(self, events):
+        """_target of each of ``events`` (an array)."""
+        events = np.asarray(events, dtype=int)
+        if not self.vocabulary:
+            return np.zeros(len(events), dtype=int)
+        index = np.minimum(np.searchsorted(self._sorted_vocabulary, events), len(self.vocabulary) - 1)
+        return np.where(self._sorted_vocabulary[index] == events, index, len(self.vocabulary))
 
-    def posteriors(self, tick_onsets, n_ticks, active_per_tick=None, dt=1.0):
-        """(ticks, graphs) posteriors after each tick for [(tick, event)] onsets and the events
-        active in each tick; before the first onset every action is equally likely."""
-        values = np.zeros((n_ticks, len(self.graphs)))
-        if self.duration_weight and active_per_tick:
-            values += np.cumsum([self.active_gain(a, dt) for a in active_per_tick[:n_ticks]], axis=0)
-        if tick_onsets:
-            ticks = np.array([k for k, _ in tick_onsets])
-            events = [e for _, e in tick_onsets]
-            gains = self.weights[:, [self._source(e) for e in [START] + events[:-1]],
-                                 [self._target(e) for e in events]].T
-            cumulative = np.vstack([np.zeros(len(self.graphs)), np.cumsum(gains, axis=0)])
-            values = values + cumulative[np.searchsorted(ticks, np.arange(n_ticks), side="right")]
+    def _sources(self, events):
+        events = np.asarray(events, dtype=int)
+        return np.where(events == START, len(self.vocabulary) + 1, self._targets(events))
+
+    def step(self, source, event, repeats=0, n_before=0):
+        """The value each graph gains when ``event`` starts after ``source`` (START for none),
+        ``repeats`` of its onsets among the ``n_before`` seen before."""
+        return self.gains([source], [event], [repeats], [n_before])[0]
+
+    def posteriors(self, observed, dt):
+        """(ticks, graphs) posteriors after each tick of an ``observe``d sequence; before the
+        first onset every action is equally likely."""
+        n_ticks, n_graphs = observed.n_ticks, len(self.graphs)
+        values = np.zeros((n_ticks, n_graphs))
+        if self.duration_weight and len(observed.active_ticks):
+            per_pair = self.per_second[:, self._targets(observed.active_events)]
+            per_tick = np.stack([np.bincount(observed.active_ticks, weights=w, minlength=n_ticks)[:n_ticks]
+                                 for w in per_pair], axis=1)
+            values += dt * np.cumsum(per_tick, axis=0)
+        if len(observed.events):
+            sources = np.concatenate([[START], observed.events[:-1]])
+            gains = self.gains(sources, observed.events, observed.repeats, observed.n_before)
+            cumulative = np.vstack([np.zeros(n_graphs), np.cumsum(gains, axis=0)])
+            values = values + cumulative[np.searchsorted(observed.onset_ticks, np.arange(n_ticks), side="right")]
         return softmax(values)
 
     def run(self, sequence, dt):
         """(posteriors (ticks, actions), decisions (ticks,)) over ``sequence``, like the node."""
-        onsets = onsets_per_tick(sequence, dt)
-        posteriors = self.posteriors(onsets, sequence.n_ticks(dt), sequence.active_per_tick(dt), dt)
+        observed = observe(sequence, dt)
+        posteriors = self.posteriors(observed, dt)
         decisions = decisions_at(posteriors, self.threshold, LOG_ODDS)
-        if onsets:
-            decisions[:onsets[0][0]] = NONE  # nothing is known before the first onset
+        if len(observed.events):
+            decisions[:observed.onset_ticks[0]] = NONE  # nothing is known before the first onset
         else:
             decisions[:] = NONE
         return posteriors, decisions
@@ -191,6 +259,7 @@ class EvidenceRunner:
     def reset(self):
         self.time = 0.0
         self.starts, self.sums, self.last = [0.0], [np.zeros(len(self.model.actions))], [None]
+        self.seen = [Counter()]  # per batch: onsets of each event since it started
         self._active = ()
 
     def tick(self, events):
@@ -199,12 +268,16 @@ class EvidenceRunner:
             self.starts.append(self.time)
             self.sums.append(np.zeros(len(self.model.actions)))
             self.last.append(None)
+            self.seen.append(Counter())
         gain = self.model.active_gain(events, self.dt)
         self.sums = [values + gain for values in self.sums]
         for event in new_onsets(self._active, events):
             for b, source in enumerate(self.last):
-                self.sums[b] = self.sums[b] + self.model.step(START if source is None else source, event)
+                seen = self.seen[b]
+                self.sums[b] = self.sums[b] + self.model.step(START if source is None else source, event,
+                                                              seen[event], sum(seen.values()))
                 self.last[b] = event
+                seen[event] += 1
         self._active = tuple(events)
         self.time += self.dt
         ages = self.time - np.array(self.starts)
@@ -216,5 +289,6 @@ class EvidenceRunner:
         self.values, self.ages = values, ages
         keep = [i for i, age in enumerate(ages) if age <= self.max_age_s or i == len(ages) - 1]
         if len(keep) < len(ages):
-            self.starts, self.sums, self.last = ([x[i] for i in keep] for x in (self.starts, self.sums, self.last))
+            self.starts, self.sums, self.last, self.seen = ([x[i] for i in keep]
+                                                            for x in (self.starts, self.sums, self.last, self.seen))
         return int(decisions[recognising[-1]]) if len(recognising) else NONE

@@ -46,8 +46,9 @@ def build(args, replace_graph_dir):
     for g in model.graphs:
         print("%-16s %4d sequences %4d events %4d transitions" % (g.action, g.n_sequences, len(g.onsets),
                                                                  len(g.transitions)))
-    print("smoothing %g, order weight %g, duration weight %g, log-odds %g (chosen on %d validation sequences, "
-          "%d fold(s), training %.1f s CPU) -> %s"
-          % (model.smoothing, model.order_weight, model.duration_weight, model.threshold, selection["n_validation"],
+    print("smoothing %g, order weight %g, duration weight %g, burstiness %g, log-odds %g (chosen on %d validation "
+          "sequences, %d fold(s), training %.1f s CPU) -> %s"
+          % (model.smoothing, model.order_weight, model.duration_weight, model.burstiness, model.threshold,
+             selection["n_validation"],
              selection["n_folds"], selection["training_cpu_s"], args.out))
     return 0

@@ -6,13 +6,14 @@ One ``<action>.yaml`` per action and a ``decision.yaml``:
     action: coffee                            smoothing: 1.0
     objects: [cereals, cacao, ...]            order_weight: 0.25
     sequences: 5                              duration_weight: 0.0
-    onsets:                                   threshold: 3      # log-odds
+    onsets:                                   burstiness: 0.1
+                                              threshold: 3      # log-odds
       - {event: 91, count: 5, active_s: 210}  rate_hz: 1.0
     transitions:                              max_false_positives: 0.05
       - {source: 0, target: 91, count: 5}     n_validation: 300
                                               n_folds: 1
 
-``source: 0`` is the start node, ``active_s`` the seconds the event was active in the
+``burstiness`` may be absent (older directories: 0, no repeat discount). ``source: 0`` is the start node, ``active_s`` the seconds the event was active in the
 action's training sequences. The counts must agree: the transitions into an event add up
 to its onsets (each onset follows one node) and those out of the start node to the
 sequences. A key the format does not have, a missing key or a value of the wrong type is
@@ -35,6 +36,7 @@ RECOGNISER = "evidence"
 GRAPH_KEYS = ("format", "action", "objects", "sequences", "onsets", "transitions")
 DECISION_KEYS = ("recogniser", "smoothing", "order_weight", "duration_weight", "threshold", "rate_hz",
                  "max_false_positives", "n_validation", "n_folds")
+OPTIONAL_DECISION_KEYS = {"burstiness": 0.0}  # key: its value in the directories written before it
 INF = float("inf")
 
 
@@ -50,7 +52,8 @@ def save_model(out_dir, model, rate_hz, selection):
         with open(os.path.join(out_dir, "%s.yaml" % g.action), "w") as f:
             yaml.safe_dump(doc, f, default_flow_style=None, sort_keys=False)
     decision = {"recogniser": RECOGNISER, "smoothing": model.smoothing, "order_weight": model.order_weight,
-                "duration_weight": model.duration_weight, "threshold": float(model.threshold), "rate_hz": float(rate_hz),
+                "duration_weight": model.duration_weight, "burstiness": model.burstiness,
+                "threshold": float(model.threshold), "rate_hz": float(rate_hz),
                 "max_false_positives": MAX_FALSE_POSITIVES, "n_validation": int(selection["n_validation"]),
                 "n_folds": int(selection["n_folds"])}
     with open(os.path.join(out_dir, PARAMETERS_FILE), "w") as f:
@@ -78,11 +81,12 @@ def _seconds(value, where):
     return float(value)
 
 
-def _mapping_with(doc, keys, where):
-    """``doc`` is a mapping with exactly ``keys``, else A2SNError naming ``where`` and the key."""
+def _mapping_with(doc, keys, where, optional=()):
+    """``doc`` is a mapping with exactly ``keys`` (and maybe ``optional``), else A2SNError naming
+    ``where`` and the key."""
     if not isinstance(doc, dict):
         raise A2SNError("%s must be a mapping" % where)
-    reject_unknown_keys(doc, keys, where)
+    reject_unknown_keys(doc, tuple(keys) + tuple(optional), where)
     missing = [k for k in keys if k not in doc]
     if missing:
         raise A2SNError("%s: missing key %r" % (where, missing[0]))
@@ -127,9 +131,9 @@ def graph_from_dict(doc):
 
 
 def _load_decision(path):
-    doc = _mapping_with(load_yaml(path), DECISION_KEYS, path)
+    doc = dict(OPTIONAL_DECISION_KEYS, **_mapping_with(load_yaml(path), DECISION_KEYS, path, OPTIONAL_DECISION_KEYS))
     for key, low, high in (("smoothing", 0.0, INF), ("order_weight", 0.0, 1.0), ("duration_weight", 0.0, INF),
-                           ("threshold", 0.0, INF), ("max_false_positives", 0.0, 1.0)):
+                           ("burstiness", 0.0, INF), ("threshold", 0.0, INF), ("max_false_positives", 0.0, 1.0)):
         value = doc[key]
         if not is_number(value) or not low <= value <= high or (key == "smoothing" and value == 0):
             raise A2SNError("%s: %s must be a number in %s, got %r"
@@ -165,5 +169,5 @@ def load_model_dir(path):
     if len({g.action for g in graphs}) != len(graphs):
         raise A2SNError("%s: several graphs for one action" % path)
     model = EvidenceModel(graphs, decision["smoothing"], decision["order_weight"], decision["duration_weight"],
-                          decision["threshold"], list(object_lists.pop()))
+                          decision["threshold"], list(object_lists.pop()), decision["burstiness"])
     return model, {"rate_hz": float(decision["rate_hz"])}
