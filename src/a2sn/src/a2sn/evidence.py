@@ -132,7 +132,6 @@ class EvidenceModel:
         self.objects = list(objects) if objects is not None else None
         self.vocabulary = sorted(set().union(*(g.events for g in self.graphs)))
         self._sorted_vocabulary = np.array(self.vocabulary, dtype=int)
-        self._index = {e: i for i, e in enumerate(self.vocabulary)}
         self.weights = self._weights()
         self.per_second = self._per_second()
 
@@ -141,15 +140,14 @@ class EvidenceModel:
         log P(event | action) of the active seconds (smoothed as the onsets)."""
         seconds = np.zeros((len(self.graphs), len(self.vocabulary) + 1))
         for g, graph in enumerate(self.graphs):
-            for e, c in graph.active_s.items():
-                seconds[g, self._index[e]] = c
+            seconds[g, self._targets(list(graph.active_s))] = list(graph.active_s.values())
         s = self.smoothing
         p = (seconds + s) / (seconds.sum(axis=1, keepdims=True) + s * seconds.shape[1])
         return self.duration_weight * np.log(p)
 
     def active_gain(self, active, dt):
         """The value each graph gains from the events ``active`` during one tick of ``dt``."""
-        return dt * self.per_second[:, [self._target(e) for e in active]].sum(axis=1)
+        return dt * self.per_second[:, self._targets(list(active))].sum(axis=1)
 
     def _weights(self):
         """(graphs, sources, targets) log weights of first onsets; sources: the events, "unseen",
@@ -177,14 +175,8 @@ class EvidenceModel:
         bursty = (self.p_event[:, dst] + w * np.asarray(repeats)) / (1.0 + w * np.asarray(n_before))
         return np.log(mu * self.p_next[:, src, dst] + (1.0 - mu) * bursty).T
 
-    def _target(self, event):
-        return self._index.get(event, len(self.vocabulary))
-
-    def _source(self, event):
-        return len(self.vocabulary) + 1 if event == START else self._target(event)
-
     def _targets(self, events):
-        """_target of each of ``events`` (an array)."""
+        """The target index of each of ``events``: its place in the vocabulary, else "unseen"."""
         events = np.asarray(events, dtype=int)
         if not self.vocabulary:
             return np.zeros(len(events), dtype=int)
@@ -192,6 +184,7 @@ class EvidenceModel:
         return np.where(self._sorted_vocabulary[index] == events, index, len(self.vocabulary))
 
     def _sources(self, events):
+        """The source index of each of ``events``: _targets, START after "unseen"."""
         events = np.asarray(events, dtype=int)
         return np.where(events == START, len(self.vocabulary) + 1, self._targets(events))
 
