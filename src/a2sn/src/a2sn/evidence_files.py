@@ -13,11 +13,11 @@ One ``<action>.yaml`` per action and a ``decision.yaml``:
       - {source: 0, target: 91, count: 5}     n_validation: 300
                                               n_folds: 1
 
-``burstiness`` may be absent (older directories: 0, no repeat discount). ``source: 0`` is the start node, ``active_s`` the seconds the event was active in the
-action's training sequences. The counts must agree: the transitions into an event add up
-to its onsets (each onset follows one node) and those out of the start node to the
-sequences. A key the format does not have, a missing key or a value of the wrong type is
-refused with the file and the key named.
+``burstiness`` may be absent (older directories: 0, no repeat discount). ``source: 0`` is the
+start node, ``active_s`` the seconds the event was active in the action's training sequences.
+The counts must agree: the transitions into an event add up to its onsets (each onset follows
+one node) and those out of the start node to the sequences. A key the format does not have, a
+missing key or a value of the wrong type is refused with the file and the key named.
 """
 import glob
 import os

@@ -46,7 +46,8 @@ def _candidate(runs, dt, smoothing, order_weight, duration_weight, burstiness):
         durations += [duration for _, duration in sequences]
         labels += fold_labels
     out = {"smoothing": smoothing, "order_weight": order_weight, "duration_weight": duration_weight,
-           "burstiness": burstiness, "threshold": choose_threshold(posteriors, labels, durations, dt, LOG_ODDS), "objective": 0.0}
+           "burstiness": burstiness, "threshold": choose_threshold(posteriors, labels, durations, dt, LOG_ODDS),
+           "objective": 0.0}
     if labels:  # else nothing to validate on: the first (simplest) candidate, the most cautious threshold
         m = threshold_figures(posteriors, labels, durations, dt, out["threshold"], LOG_ODDS)
         out.update({k: m[k] for k in ACCURACY_KEYS + ("true_positive_rate", "false_positive_rate", "mean_edt")})
