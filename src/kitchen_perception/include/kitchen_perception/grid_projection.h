@@ -4,6 +4,7 @@
 
 #include "kitchen_perception/types.h"
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -57,6 +58,10 @@ Eigen::Isometry3f projectionPose(const Cloud& cloud, const Eigen::Isometry3f& se
 /// kMaxCloudPoints pixels. Throws InputError if no point is in front of it.
 PinholeCamera fitPinhole(const Cloud& cloud, const Eigen::Isometry3f& pose);
 
+/// The camera of an unorganized cloud whose own camera model is not known:
+/// fitPinhole at projectionPose. Throws InputError.
+PinholeCamera projectionCamera(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up);
+
 /// An unorganized cloud on a camera's pixel grid: each pixel holds the input
 /// point nearest the camera among those on its ray; the others are hidden.
 class GridProjection
@@ -69,6 +74,8 @@ public:
   const Cloud& grid() const { return *grid_; }
   /// Per pixel, the index of the input point it holds, or -1.
   int inputIndex(int pixel) const { return input_index_[static_cast<std::size_t>(pixel)]; }
+  /// The pixel holding input point `index`, or -1 (a hidden point, or one outside the image).
+  int pixelOf(int index) const { return pixel_of_[static_cast<std::size_t>(index)]; }
   /// The fraction of the finite input points the grid holds (the others are hidden).
   double heldFraction() const { return static_cast<double>(held_) / static_cast<double>(held_ + hidden_.size()); }
 
@@ -82,8 +89,32 @@ private:
   PinholeCamera camera_;
   Cloud::Ptr grid_;
   std::vector<int> input_index_;
+  std::vector<int> pixel_of_;
   std::vector<std::pair<int, int>> hidden_;  ///< (input index, its pixel)
   std::size_t held_ = 0;
+};
+
+/// A cloud on a pixel grid, for the steps that work on one (segmentation,
+/// recognition, pictures): an organized cloud as it is, an unorganized one laid
+/// out through a camera (GridProjection).
+class PixelGrid
+{
+public:
+  /// `organized` itself; it must outlive the grid.
+  explicit PixelGrid(const Cloud& organized) : cloud_(&organized) {}
+  /// `cloud` on `camera`'s grid; `cloud` must outlive the grid.
+  PixelGrid(const Cloud& cloud, const PinholeCamera& camera) : cloud_(&cloud), projection_(std::in_place, cloud, camera) {}
+
+  /// The organized cloud.
+  const Cloud& grid() const { return projection_ ? projection_->grid() : *cloud_; }
+  /// The pixels of the cloud's points `indices` (an organized cloud's are its
+  /// pixels), those on no pixel left out. Throws InputError for an index
+  /// outside an unorganized cloud.
+  std::vector<int> pixelsOf(const std::vector<int>& indices) const;
+
+private:
+  const Cloud* cloud_;
+  std::optional<GridProjection> projection_;
 };
 
 }  // namespace kitchen_perception

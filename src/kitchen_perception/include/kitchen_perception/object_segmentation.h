@@ -1,6 +1,7 @@
 // ObjectSegmentation and Object: objects on the surfaces (thesis §10.5, Fig 10.10).
 #pragma once
 
+#include "kitchen_perception/grid_projection.h"
 #include "kitchen_perception/surface_segmentation.h"
 #include "kitchen_perception/types.h"
 
@@ -46,6 +47,10 @@ struct ObjectSegmentationParams
     v("part_max_rim_radius", part_max_rim_radius);
   }
 };
+
+/// Pixels per radian of the Kinect v2's 512x424 depth image, the camera the
+/// segmentation's point counts are set for.
+constexpr float kReferenceFocalLength = 365.f;
 
 /// One object: its box (z along the surface normal), the centroid of its
 /// points and their indices into the segmented cloud (row * width + column
@@ -99,13 +104,22 @@ public:
                               const Eigen::Vector3f& viewpoint) const;
 
   /// `sensor_pose` is the camera's optical frame in the cloud's frame. An
-  /// unorganized cloud is first laid out on the pixel grid of a camera
-  /// (GridProjection): the sensor's when the points lie in front of it
-  /// (seenFrom), else one at its position looking at the points' centroid,
-  /// the image's up along the first surface's normal. The indices still
-  /// refer to the input's points.
+  /// unorganized cloud is segmented on the grid of its projectionCamera: the
+  /// sensor's pose when the points lie in front of it (seenFrom), else one at
+  /// its position looking at the points' centroid, the image's up along the
+  /// first surface's normal; the intrinsics fitted (fitPinhole).
   std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const Eigen::Isometry3f& sensor_pose) const;
+
+  /// An unorganized cloud laid out on `camera`'s pixel grid (GridProjection)
+  /// and segmented there; the indices still refer to the input's points.
+  /// `min_points` is set for a Kinect v2 image (kReferenceFocalLength): a grid
+  /// of fewer pixels per radian sees an object with fewer points, (fx fy /
+  /// kReferenceFocalLength^2) as many, and the bound shrinks with it (a sparse
+  /// cloud's objects would fall below it). An organized cloud is segmented as
+  /// it is, seen from the camera's position (its parameters are its site's).
+  std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                              const PinholeCamera& camera) const;
 
 private:
   std::vector<Object> segmentOrganized(const Cloud& cloud, const std::vector<Surface>& surfaces,

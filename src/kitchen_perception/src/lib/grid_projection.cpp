@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace kitchen_perception
 {
@@ -194,8 +195,16 @@ PinholeCamera fitPinhole(const Cloud& cloud, const Eigen::Isometry3f& pose)
   return camera;
 }
 
+PinholeCamera projectionCamera(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up)
+{
+  return fitPinhole(cloud, projectionPose(cloud, sensor_pose, up));
+}
+
 GridProjection::GridProjection(const Cloud& cloud, const PinholeCamera& camera)
-  : input_(cloud), camera_(camera), input_index_(static_cast<std::size_t>(camera.width) * camera.height, -1)
+  : input_(cloud)
+  , camera_(camera)
+  , input_index_(static_cast<std::size_t>(camera.width) * camera.height, -1)
+  , pixel_of_(cloud.size(), -1)
 {
   PointT empty;
   empty.x = empty.y = empty.z = std::numeric_limits<float>::quiet_NaN();
@@ -224,10 +233,14 @@ GridProjection::GridProjection(const Cloud& cloud, const PinholeCamera& camera)
       continue;
     }
     if (held >= 0)
+    {
       hidden_.emplace_back(held, pixel);
+      pixel_of_[static_cast<std::size_t>(held)] = -1;
+    }
     else
       ++held_;
     held = i;
+    pixel_of_[static_cast<std::size_t>(i)] = pixel;
     depth[pixel] = q.z();
     (*grid_)[pixel] = cloud[i];
   }
@@ -276,6 +289,23 @@ std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vec
   for (std::vector<int>& set : sets)
     std::sort(set.begin(), set.end());
   return sets;
+}
+
+std::vector<int> PixelGrid::pixelsOf(const std::vector<int>& indices) const
+{
+  if (!projection_)
+    return indices;
+  std::vector<int> pixels;
+  pixels.reserve(indices.size());
+  for (int index : indices)
+  {
+    if (index < 0 || static_cast<std::size_t>(index) >= cloud_->size())
+      throw InputError("index " + std::to_string(index) + " outside the cloud of " + std::to_string(cloud_->size()) +
+                       " points");
+    if (projection_->pixelOf(index) >= 0)
+      pixels.push_back(projection_->pixelOf(index));
+  }
+  return pixels;
 }
 
 }  // namespace kitchen_perception

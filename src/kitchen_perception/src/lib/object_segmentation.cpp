@@ -256,15 +256,27 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
 std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                                                 const Eigen::Isometry3f& sensor_pose) const
 {
-  const Eigen::Vector3f viewpoint = sensor_pose.translation();
+  if (cloud.height > 1 || cloud.empty())
+    return segmentOrganized(cloud, surfaces, sensor_pose.translation());
+  requireUsable(cloud, "ObjectSegmentation", 1);
+  const Eigen::Vector3f up = surfaces.empty() ? Eigen::Vector3f::UnitZ() : surfaces.front().normal();
+  return segment(cloud, surfaces, projectionCamera(cloud, sensor_pose, up));
+}
+
+std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                                const PinholeCamera& camera) const
+{
+  const Eigen::Vector3f viewpoint = camera.pose.translation();
   if (cloud.height > 1 || cloud.empty())
     return segmentOrganized(cloud, surfaces, viewpoint);
   requireUsable(cloud, "ObjectSegmentation", 1);
-  const Eigen::Vector3f up = surfaces.empty() ? Eigen::Vector3f::UnitZ() : surfaces.front().normal();
-  const GridProjection projection(cloud, fitPinhole(cloud, projectionPose(cloud, sensor_pose, up)));
+  const GridProjection projection(cloud, camera);
+  const double resolution =
+      std::min(1.0, static_cast<double>(camera.fx) * camera.fy / (kReferenceFocalLength * kReferenceFocalLength));
+  const int min_points = std::max(1, static_cast<int>(std::ceil(params_.min_points * resolution)));
   // min_points counts input points: a grid holding fewer has as many fewer pixels.
   ObjectSegmentationParams on_grid = params_;
-  on_grid.min_points = static_cast<int>(std::ceil(params_.min_points * projection.heldFraction()));
+  on_grid.min_points = static_cast<int>(std::ceil(min_points * projection.heldFraction()));
   std::vector<Object> objects = ObjectSegmentation(on_grid).segmentOrganized(projection.grid(), surfaces, viewpoint);
   std::vector<std::vector<int>> pixels;
   for (Object& object : objects)
@@ -272,7 +284,7 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   std::vector<std::vector<int>> indices = projection.toInput(pixels, static_cast<float>(params_.distance_tol));
   std::vector<Object> kept;
   for (std::size_t k = 0; k < objects.size(); ++k)
-    if (static_cast<int>(indices[k].size()) >= params_.min_points)
+    if (static_cast<int>(indices[k].size()) >= min_points)
     {
       objects[k].indices = std::move(indices[k]);
       kept.push_back(std::move(objects[k]));

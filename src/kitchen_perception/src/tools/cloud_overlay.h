@@ -11,7 +11,8 @@ namespace kitchen_perception
 namespace tools
 {
 /// overlayObjects of an organized cloud; an unorganized one as a camera at
-/// viewpointOf sees it (the nearest point on each pixel; z up for a world frame).
+/// viewpointOf sees it (the nearest point on each pixel; z up for a world frame),
+/// enlarged by a whole factor (to about 360 rows) when its grid has fewer.
 cv::Mat overlayAnyCloud(const Cloud& cloud, const std::vector<Object>& objects);
 
 }  // namespace tools
