@@ -1,5 +1,5 @@
-// bench_segmentation: time per stage of one camera's pipeline on 512x424
-// frames on one core, next to the thesis's Table 14.2. See kUsage.
+// bench_segmentation: time per stage of one camera's pipeline per frame on
+// one core, next to the thesis's Table 14.2. See kUsage.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/synthetic_scene.h"
 #include "kitchen_perception/pcd_file.h"
@@ -22,11 +22,13 @@ namespace fs = std::filesystem;
 namespace
 {
 const char* kUsage =
-    "usage: bench_segmentation [--json OUT] [--mosd DIR] [--frames N] [--params YAML] [--unorganized]\n"
+    "usage: bench_segmentation [--json OUT] [--mosd DIR [--full]] [--frames N] [--params YAML] [--unorganized]\n"
     "  Times calibration (kept transform + crop + voxel grid), plane, surface and object\n"
-    "  segmentation per 512x424 frame on one core: synthetic tabletop scenes by default,\n"
-    "  or the mOSD scenes cropped to their central 512x424 pixels; --unorganized: each\n"
-    "  frame's finite points only, as an unorganized cloud (the pose still known).";
+    "  segmentation per frame on one core: synthetic 512x424 tabletop scenes by default,\n"
+    "  or every .pcd file of DIR (mOSD's or any others; a world frame on its dominant plane),\n"
+    "  organized ones cropped to their central 512x424 pixels unless --full, unorganized ones\n"
+    "  as they are; --unorganized: each frame's finite points only, as an unorganized cloud\n"
+    "  (the pose still known).";
 
 // Thesis Table 14.2, average time per step (ms).
 const double kThesisMs[kp::kStageCount] = { 253, 256, 264, 368 };
@@ -57,24 +59,38 @@ std::vector<Frame> syntheticFrames()
   return frames;
 }
 
-/// The mOSD scenes cropped to 512x424, each with a world frame (z up) on its
-/// table plane, as the calibration would give.
-std::vector<Frame> mosdFrames(const fs::path& dir)
+/// The central 512x424 pixels of an organized cloud (a Kinect v2 depth frame's size).
+kp::Cloud::Ptr centralCrop(const kp::Cloud& full, const std::string& path)
 {
+  const int width = 512, height = 424;
+  const int u0 = (static_cast<int>(full.width) - width) / 2, v0 = (static_cast<int>(full.height) - height) / 2;
+  if (u0 < 0 || v0 < 0)
+    throw std::runtime_error(path + ": an organized cloud must be at least 512x424 to be cropped (or use --full)");
+  kp::Cloud::Ptr cloud(new kp::Cloud(width, height));
+  cloud->is_dense = false;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      cloud->at(u, v) = full.at(u + u0, v + v0);
+  return cloud;
+}
+
+/// Every .pcd file of `dir` (mOSD scenes or any others, by name), each with a
+/// world frame (z up) on its dominant plane, as the calibration would give;
+/// organized clouds cropped to 512x424 unless `full`, unorganized ones as they are.
+std::vector<Frame> pcdFrames(const fs::path& dir, bool full)
+{
+  std::vector<fs::path> paths;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".pcd")
+      paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());
   std::vector<Frame> frames;
   kp::Pipeline finder(kp::PipelineParams::sensorFrame());
-  for (int n = 0; fs::exists(dir / ("learn" + std::to_string(n) + ".pcd")); ++n)
+  for (const fs::path& path : paths)
   {
-    const kp::Cloud::Ptr full = kp::loadPcd((dir / ("learn" + std::to_string(n) + ".pcd")).string());
-    const int width = 512, height = 424;
-    const int u0 = (static_cast<int>(full->width) - width) / 2, v0 = (static_cast<int>(full->height) - height) / 2;
-    if (u0 < 0 || v0 < 0)
-      throw std::runtime_error("mOSD clouds must be at least 512x424");
-    kp::Cloud::Ptr cloud(new kp::Cloud(width, height));
-    cloud->is_dense = false;
-    for (int v = 0; v < height; ++v)
-      for (int u = 0; u < width; ++u)
-        cloud->at(u, v) = full->at(u + u0, v + v0);
+    kp::Cloud::Ptr cloud = kp::loadPcd(path.string());
+    if (cloud->height > 1 && !full)
+      cloud = centralCrop(*cloud, path.string());
     const kp::PipelineResult found = finder.run(cloud);
     if (found.planes.empty())
       continue;
@@ -199,7 +215,7 @@ std::string report(const Timings& t, const std::string& source, const kp::Cloud&
 int main(int argc, char** argv)
 {
   return kp::tools::runTool("bench_segmentation", [&] {
-    const kp::tools::Args args(argc, argv, { "help", "unorganized" });
+    const kp::tools::Args args(argc, argv, { "help", "unorganized", "full" });
     if (args.has("help"))
     {
       std::cerr << kUsage << "\n";
@@ -208,14 +224,14 @@ int main(int argc, char** argv)
     cv::setNumThreads(1);  // one core, as on the robot's shared machine
     const int repeats = std::stoi(args.get("frames", "200"));
     const bool mosd = args.has("mosd");
-    std::vector<Frame> frames = mosd ? mosdFrames(args.get("mosd")) : syntheticFrames();
+    std::vector<Frame> frames = mosd ? pcdFrames(args.get("mosd"), args.has("full")) : syntheticFrames();
     if (args.has("unorganized"))
       frames = unorganized(std::move(frames));
     if (frames.empty())
       throw std::runtime_error("no frames");
     const Timings timings = timeFrames(frames, benchParams(mosd, args), repeats);
     const std::string source = (mosd ? "mosd " + args.get("mosd") : std::string("synthetic")) +
-                               (args.has("unorganized") ? " unorganized" : "");
+                               (args.has("full") ? " full" : "") + (args.has("unorganized") ? " unorganized" : "");
     const std::string json = report(timings, source, *frames[0].camera_cloud, repeats);
     if (args.has("json"))
       std::ofstream(args.get("json")) << json << "\n";
