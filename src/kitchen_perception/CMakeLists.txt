@@ -68,6 +68,7 @@ target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 # Thin nodelets over the library, one per stage, sharing StageNodelet.
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/calibration_nodelet.cpp
+  src/nodelets/camera_model.cpp
   src/nodelets/conversions.cpp
   src/nodelets/object_segmentation_nodelet.cpp
   src/nodelets/plane_segmentation_nodelet.cpp

@@ -1,7 +1,7 @@
 <launch>
   <!-- The perception stages of one camera in its own nodelet manager (zero-copy between
        the stages): /CAMERA/sd/points in, /CAMERA/object_segmentation/objects out. -->
-  <arg name="camera" default="cam1" doc="camera namespace: reads /CAMERA/sd/points (frame CAMERA_rgb_optical_frame)"/>
+  <arg name="camera" default="cam1" doc="camera namespace: reads /CAMERA/sd/points (frame CAMERA_rgb_optical_frame, organized or not) and /CAMERA/sd/camera_info (for an unorganized cloud)"/>
   <arg name="params" default="$(find kitchen_perception)/config/default.yaml" doc="stage parameters, one map per nodelet"/>
   <arg name="ground_truth" default="" doc="PCD of the empty scene in the world frame (capture_ground_truth); empty keeps the tf calibration"/>
   <arg name="world_frame" default="world" doc="frame of the outputs, z up"/>
@@ -40,6 +40,7 @@
     <node pkg="nodelet" type="nodelet" name="object_segmentation" args="load kitchen_perception/ObjectSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/cut"/>
       <remap from="~surfaces" to="surface_segmentation/surfaces"/>
+      <remap from="~camera_info" to="sd/camera_info"/>
       <param name="camera" value="$(arg camera)"/>
       <param name="camera_frame" value="$(arg camera)_rgb_optical_frame_registered"/>
     </node>

@@ -39,7 +39,7 @@ sensor_msgs::PointCloud2 wellFormed(std::mt19937& rng, Truth& truth)
   auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   sensor_msgs::PointCloud2 msg;
   msg.width = uniform(0, 3) == 0 ? 0 : uniform(1, 24);
-  msg.height = msg.width == 0 ? uniform(0, 3) : uniform(2, 16);
+  msg.height = msg.width == 0 ? uniform(0, 3) : uniform(1, 16);  // 1: unorganized
   std::vector<std::string> names = { "x", "y", "z", uniform(0, 1) ? "rgb" : "rgba" };
   if (uniform(0, 1))
     names.push_back("intensity");
@@ -106,7 +106,7 @@ void breakIt(std::mt19937& rng, sensor_msgs::PointCloud2& msg)
   auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   PointField& field = msg.fields[uniform(0, static_cast<int>(msg.fields.size()) - 1)];
   const bool used = field.name != "intensity";
-  switch (uniform(0, 9))
+  switch (uniform(0, 8))
   {
     case 0:
       msg.is_bigendian = true;
@@ -145,13 +145,7 @@ void breakIt(std::mt19937& rng, sensor_msgs::PointCloud2& msg)
         msg.is_bigendian = true;
       field.name = uniform(0, 1) ? "" : field.name + "_";
       break;
-    case 7:  // an unorganized cloud
-      msg.width = std::max<std::uint32_t>(1, msg.width * msg.height);
-      msg.height = 1;
-      msg.row_step = msg.width * msg.point_step;
-      msg.data.resize(msg.row_step);
-      break;
-    case 8:  // more points than any camera has, with no data behind them
+    case 7:  // more points than any camera has, with no data behind them
       msg.width = 100000 + uniform(0, 100000);
       msg.height = 100000;
       break;
@@ -182,6 +176,37 @@ TEST(CloudFromMsgFuzz, WellFormedRandomLayoutsConvertToTheirValues)
       expectSameFloat(cloud[i].z, truth.z[i]);
       ASSERT_EQ(cloud[i].rgba, truth.colour[i]) << "trial " << trial << " point " << i;
     }
+  }
+}
+
+TEST(CloudFromMsg, UnorganizedCloudConvertsToItsPointsInOrder)
+{
+  // A filtered or merged cloud: one row of points, which the stages lay out on a pixel grid.
+  std::mt19937 rng(17);
+  Truth truth;
+  sensor_msgs::PointCloud2 msg;
+  do
+    msg = wellFormed(rng, truth);
+  while (msg.height < 2);
+  // The rows end to end, their padding dropped: the points in the same order.
+  std::vector<std::uint8_t> row;
+  for (std::uint32_t v = 0; v < msg.height; ++v)
+    row.insert(row.end(), msg.data.begin() + v * msg.row_step,
+               msg.data.begin() + v * msg.row_step + msg.width * msg.point_step);
+  msg.width *= msg.height;
+  msg.height = 1;
+  msg.row_step = msg.width * msg.point_step;
+  msg.data = row;
+  const Cloud cloud = cloudFromMsg(msg);
+  ASSERT_EQ(cloud.width, msg.width);
+  ASSERT_EQ(cloud.height, 1u);
+  ASSERT_EQ(cloud.size(), truth.x.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    expectSameFloat(cloud[i].x, truth.x[i]);
+    expectSameFloat(cloud[i].y, truth.y[i]);
+    expectSameFloat(cloud[i].z, truth.z[i]);
+    ASSERT_EQ(cloud[i].rgba, truth.colour[i]) << "point " << i;
   }
 }
 

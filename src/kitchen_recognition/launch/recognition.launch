@@ -13,6 +13,7 @@
   <arg name="model_dir" default="$(find kitchen_recognition)/models"/>
   <arg name="world_frame" default="world"/>
   <arg name="camera_frame" default="" doc="frame of the camera, when the cloud is not in it (normals face the camera)"/>
+  <arg name="camera_info" default="$(arg camera)/sd/camera_info" doc="the camera's intrinsics, for an unorganized cloud"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         respawn="$(arg respawn)"/>
@@ -21,6 +22,7 @@
         args="load kitchen_recognition/ObjectRecognition $(arg manager)">
     <remap from="~cloud" to="$(arg cloud)"/>
     <remap from="~objects" to="$(arg objects)"/>
+    <remap from="~camera_info" to="$(arg camera_info)"/>
     <remap from="~output" to="$(arg output)"/>
     <param name="model_dir" value="$(arg model_dir)"/>
     <param name="method" value="$(arg method)"/>

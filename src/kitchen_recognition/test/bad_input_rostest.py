@@ -2,7 +2,8 @@
 """Bad input through the ObjectRecognition nodelet (recognition.launch): each bad cloud or
 object array must be dropped, or its objects marked unknown, with the nodelet's /diagnostics
 status naming the problem, and the next good frame recognised as usual. A stamp going back
-is no error (a looping bag), a repeated one is dropped. Two inputs are only checked for
+is no error (a looping bag), a repeated one is dropped. An unorganized cloud is no bad input: its
+objects must be named as in its organized original, with or without camera_info. Two inputs are only checked for
 recovery: a message that cannot be deserialized never reaches the nodelet, and a cloud
 without rgb reaches it with pcl_ros's first field layout (it cannot tell)."""
 import sys
@@ -15,7 +16,7 @@ from check_object_recognition import HEIGHT, WIDTH, synthetic_frame
 from kitchen_diagnostics.testing import (XYZ, BadInputCase, InputStatus, cloud, now, truncated, wait_for_subscribers,
                                          wait_until)
 from kitchen_msgs.msg import ObjectArray
-from sensor_msgs.msg import PointCloud2
+from sensor_msgs.msg import CameraInfo, PointCloud2
 
 FRAME = 'test_cam_rgb_optical_frame'
 
@@ -44,6 +45,7 @@ class BadInput(BadInputCase):
         cls.cloud_pub = rospy.Publisher('test_cam/sd/points', PointCloud2, queue_size=5)
         cls.objects_pub = rospy.Publisher('test_cam/objects', ObjectArray, queue_size=5)
         assert wait_for_subscribers(cls.cloud_pub, cls.objects_pub)
+        cls.info_pub = rospy.Publisher('test_cam/sd/camera_info', CameraInfo, queue_size=1, latch=True)
 
     @classmethod
     def on_output(cls, msg):
@@ -81,10 +83,35 @@ class BadInput(BadInputCase):
                            'object 0 not recognised')
         self.assertEqual(self.output(stamp).objects[0].label, 'unknown', 'an object of NaN points was named')
 
-    def test_unorganized_cloud(self):
-        stamp = now()
-        cloud_msg, objects = good_frame(stamp)
-        self.check_dropped(cloud(points_of(cloud_msg), stamp, FRAME, organized=False), objects, 'not organized')
+    def recognised(self, cloud_msg, objects):
+        """The first object of the frame as it came out (None if it did not within 10 s)."""
+        self.publish(cloud_msg, objects)
+        stamp = cloud_msg.header.stamp
+        if not wait_until(lambda: self.output(stamp) is not None, 10.0):
+            return None
+        return self.output(stamp).objects[0]
+
+    def test_unorganized_cloud_is_recognised_as_its_organized_original(self):
+        organized = self.recognised(*good_frame(now()))
+        self.assertNotIn(organized.label, ('', 'unknown'))
+
+        def unorganized():
+            stamp = now()
+            cloud_msg, objects = good_frame(stamp)
+            return self.recognised(cloud(points_of(cloud_msg), stamp, FRAME, organized=False), objects)
+
+        fitted = unorganized()  # on a grid of intrinsics fitted to the points
+        self.assertIsNotNone(fitted, 'the unorganized frame did not come out')
+        self.assertEqual((fitted.label, fitted.shape), (organized.label, organized.shape))
+        # The synthetic frame's camera: x = (col - 32) * 4 mm at 1.2 m, y = (row - 25) * 4 mm.
+        info = CameraInfo(width=WIDTH, height=HEIGHT, K=[300.0, 0, 32.0, 0, 300.0, 25.0, 0, 0, 1])
+        info.header.frame_id = FRAME
+        self.info_pub.publish(info)
+        self.assertTrue(wait_until(lambda: self.info_pub.get_num_connections() > 0, 10.0), 'nobody takes camera_info')
+        from_info = unorganized()  # on the camera's own grid: the organized frame's pixels
+        self.assertIsNotNone(from_info, 'the unorganized frame did not come out')
+        # (Confidences are smoothed over the frames: only what is named is compared.)
+        self.assertEqual((from_info.label, from_info.shape), (organized.label, organized.shape))
 
     def test_indices_outside_the_cloud(self):
         stamp = now()

@@ -19,9 +19,9 @@
 
 namespace kitchen_perception
 {
-/// In: ~input (organized camera cloud, checked before conversion: a corrupt or
-/// incomplete message is dropped with the reason). Out: ~cut (organized, world frame,
-/// NaN outside the volume of interest, same pixels as the input), ~subsampled
+/// In: ~input (camera cloud, organized or not, checked before conversion: a corrupt or
+/// incomplete message is dropped with the reason). Out: ~cut (world frame, NaN outside the
+/// volume of interest, the input's points in the input's order and layout), ~subsampled
 /// (VoxelGrid of ~cut), and the static tf world -> ~registered_frame (the refined
 /// camera pose, sent when it changes; the nominal pose comes from tf or ~initial_pose).
 class CalibrationNodelet : public kitchen_diagnostics::StageNodelet<CalibrationConfig>

@@ -148,9 +148,6 @@ Cloud cloudFromMsg(const sensor_msgs::PointCloud2& msg)
   if (points > kMaxCloudPoints)
     throw InputError("cloud of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) +
                      " points is larger than the limit of " + std::to_string(kMaxCloudPoints));
-  if (points > 0 && msg.height <= 1)
-    throw InputError("needs an organized cloud (height > 1), got " + std::to_string(msg.width) + "x" +
-                     std::to_string(msg.height) + ": the segmentation works on the pixel grid");
   if (msg.is_bigendian)
     throw InputError("big-endian cloud: only little-endian point data is converted");
   if (msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||

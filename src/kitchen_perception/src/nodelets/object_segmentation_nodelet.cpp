@@ -1,4 +1,5 @@
 // ObjectSegmentation nodelet (thesis §10.5, Table 10.7).
+#include "kitchen_perception/ros/camera_model.h"
 #include "kitchen_perception/ros/camera_position.h"
 #include "kitchen_perception/ros/config_mapping.h"
 #include "kitchen_perception/ros/conversions.h"
@@ -13,11 +14,13 @@
 
 namespace kitchen_perception
 {
-/// In: ~input (the organized cut cloud) and ~surfaces (SurfaceArray of the
-/// same frame). Out: ~objects (ObjectArray: boxes, point counts and indices
-/// into the organized cloud), ~markers (one box per object), ~cloud (object
-/// points, one colour per object; computed only when subscribed). The camera
-/// position (~camera_frame in tf) orients the concavity tests.
+/// In: ~input (the cut cloud, organized or not) and ~surfaces (SurfaceArray of
+/// the same frame); ~camera_info (optional, the camera's intrinsics). Out:
+/// ~objects (ObjectArray: boxes, point counts and indices into ~input), ~markers
+/// (one box per object), ~cloud (object points, one colour per object; computed
+/// only when subscribed). The camera pose (~camera_frame in tf) orients the
+/// concavity tests, and an unorganized cloud is laid out on its pixel grid
+/// (CameraModel) first.
 class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<ObjectSegmentationConfig>
 {
   void setup() override
@@ -27,6 +30,7 @@ class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<Objec
       NODELET_WARN("~camera_frame (the camera's frame in tf, e.g. cam1_rgb_optical_frame_registered) is not set: "
                    "the clouds are taken to be in the camera's frame");
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+    camera_model_.subscribe(pnh_, "camera_info");
     objects_pub_ = advertise<kitchen_msgs::ObjectArray>("objects");
     markers_pub_ = advertise<visualization_msgs::MarkerArray>("markers");
     cloud_pub_ = advertise<CloudMsg>("cloud");
@@ -43,8 +47,12 @@ class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<Objec
   void callback(const boost::shared_ptr<const CloudMsg>& cloud, const kitchen_msgs::SurfaceArray::ConstPtr& surfaces)
   {
     frame([&] {
-      const Eigen::Vector3f viewpoint = cameraPosition(tf_buffer_, surfaces->header, camera_frame_);
-      const std::vector<Object> objects = segmentation_.segment(*cloud, fromMsg(*surfaces), viewpoint);
+      const Eigen::Isometry3f camera_pose = cameraPose(tf_buffer_, surfaces->header, camera_frame_);
+      const std::vector<Surface> on = fromMsg(*surfaces);
+      const Eigen::Vector3f up = on.empty() ? Eigen::Vector3f::UnitZ() : on.front().normal();
+      const std::vector<Object> objects =
+          cloud->height > 1 ? segmentation_.segment(*cloud, on, camera_pose.translation()) :
+                              segmentation_.segment(*cloud, on, camera_model_.camera(*cloud, camera_pose, up));
 
       kitchen_msgs::ObjectArray::Ptr out(new kitchen_msgs::ObjectArray);
       out->header = surfaces->header;
@@ -66,6 +74,7 @@ class ObjectSegmentationNodelet : public kitchen_diagnostics::StageNodelet<Objec
 
   std::string camera_, camera_frame_;
   ObjectSegmentation segmentation_;
+  CameraModel camera_model_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher objects_pub_, markers_pub_, cloud_pub_;

@@ -1,9 +1,10 @@
 // ObjectRecognition nodelet: the thin ROS wrapper around Recogniser (thesis
-// §10.6, Table 10.9). ~cloud (organized PointCloud2) and ~objects
-// (ObjectArray with indices into it) are paired by exact stamp; ~output is
-// the same ObjectArray with label, label_confidence, shape and
-// shape_confidence filled. Frames that cannot be recognised (an empty or
-// unorganized cloud, no transform, a repeated stamp) are dropped, objects that
+// §10.6, Table 10.9). ~cloud (PointCloud2) and ~objects (ObjectArray with
+// indices into it) are paired by exact stamp; ~output is the same ObjectArray
+// with label, label_confidence, shape and shape_confidence filled. An
+// unorganized cloud is recognised on the pixel grid the segmentation laid it
+// out on (kitchen_perception's CameraModel, ~camera_info). Frames that cannot
+// be recognised (an empty cloud, no transform, a repeated stamp) are dropped, objects that
 // cannot (indices outside the cloud, too few finite points) are marked unknown;
 // both are reported in /diagnostics ("<nodelet>: input").
 #include "kitchen_recognition/recogniser.h"
@@ -11,6 +12,7 @@
 
 #include <kitchen_diagnostics/stage_nodelet.h>
 #include <kitchen_msgs/ObjectArray.h>
+#include <kitchen_perception/ros/camera_model.h>
 #include <kitchen_perception/ros/camera_position.h>
 #include <kitchen_recognition/ObjectRecognitionConfig.h>
 
@@ -32,6 +34,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   void setup() override
   {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+    camera_model_.subscribe(pnh_, "camera_info");
     publisher_ = advertise<kitchen_msgs::ObjectArray>("output");
     // The cloud arrives as PCL's type: inside the camera's manager the calibration's cloud is
     // then passed by pointer, not serialized and converted again (7 MB a frame).
@@ -73,23 +76,25 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   {
     const std_msgs::Header header = pcl_conversions::fromPCL(cloud.header);
     checkFrame(cloud, header.stamp);
-    Eigen::Vector3f up, viewpoint;
-    geometry(header, up, viewpoint);
+    Eigen::Vector3f up;
+    Eigen::Isometry3f camera_pose;
+    geometry(header, up, camera_pose);
+    // ObjectView works on the pixel grid: an unorganized cloud on the segmentation's.
+    const kitchen_perception::PixelGrid grid = cloud.height > 1 ?
+                                                   kitchen_perception::PixelGrid(cloud) :
+                                                   kitchen_perception::PixelGrid(cloud, camera_model_.camera(cloud, camera_pose, up));
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(objects));
-    const std::string problems = label(cloud, up, viewpoint, output->objects);
+    const std::string problems = label(grid, up, camera_pose.translation(), output->objects);
     publisher_.publish(output);
     return problems;
   }
 
-  /// Throws InputError for a cloud that is empty or not organized and for a repeated stamp;
+  /// Throws InputError for a cloud that is empty and for a repeated stamp;
   /// clears the object tracks when the stamps went back.
   void checkFrame(const Cloud& cloud, const ros::Time& stamp)
   {
     if (cloud.empty())
       throw InputError("the cloud is empty, frame dropped");
-    if (cloud.height < 2)
-      throw InputError("the cloud is not organized (" + std::to_string(cloud.width) + " x " +
-                       std::to_string(cloud.height) + "), frame dropped");
     // A repeated frame would count twice in the smoother's tracks.
     if (stamp == last_stamp_)
       throw InputError("stamp " + std::to_string(stamp.toSec()) + " repeats the last frame's, frame dropped");
@@ -104,8 +109,8 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     last_stamp_ = stamp;
   }
 
-  /// Up vector and camera position in the cloud's frame. Throws InputError when tf has none.
-  void geometry(const std_msgs::Header& header, Eigen::Vector3f& up, Eigen::Vector3f& viewpoint) const
+  /// Up vector and camera pose in the cloud's frame. Throws InputError when tf has none.
+  void geometry(const std_msgs::Header& header, Eigen::Vector3f& up, Eigen::Isometry3f& camera_pose) const
   {
     try
     {
@@ -117,7 +122,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
                 .transform.rotation;
         up = (Eigen::Quaterniond(q.w, q.x, q.y, q.z) * Eigen::Vector3d::UnitZ()).cast<float>();
       }
-      viewpoint = kitchen_perception::cameraPosition(tf_buffer_, header, config_.camera_frame);
+      camera_pose = kitchen_perception::cameraPose(tf_buffer_, header, config_.camera_frame);
     }
     catch (const tf2::TransformException& e)
     {
@@ -127,7 +132,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
 
   /// Fills label, shape and their confidences of each object (unknown for one that cannot be
   /// recognised), smoothed over the frames; returns why objects were not recognised.
-  std::string label(const Cloud& cloud, const Eigen::Vector3f& up, const Eigen::Vector3f& viewpoint,
+  std::string label(const kitchen_perception::PixelGrid& grid, const Eigen::Vector3f& up, const Eigen::Vector3f& viewpoint,
                     std::vector<kitchen_msgs::Object>& objects)
   {
     std::string problems;
@@ -139,7 +144,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
       try
       {
         const std::vector<int> indices(objects[i].indices.begin(), objects[i].indices.end());
-        const ObjectView view(cloud, indices, up, viewpoint, recogniser_->viewParams());
+        const ObjectView view(grid.grid(), grid.pixelsOf(indices), up, viewpoint, recogniser_->viewParams());
         results.push_back(recogniser_->recognise(view));
         centroids.push_back(view.centroid());
         recognised.push_back(i);
@@ -172,6 +177,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   std::string model_path_;
   std::unique_ptr<Recogniser> recogniser_;
   TemporalSmoother smoother_;
+  kitchen_perception::CameraModel camera_model_;
   ros::Time last_stamp_;
 };
 

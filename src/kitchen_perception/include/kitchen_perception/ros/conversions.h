@@ -42,8 +42,9 @@ std::vector<PlaneCoefficients> fromMsg(const kitchen_msgs::PlaneArray& msg);
 visualization_msgs::MarkerArray boxMarkers(const std_msgs::Header& header, const std::vector<OrientedBox>& boxes,
                                            const std::string& ns, float r, float g, float b);
 
-/// A camera cloud message as the pipeline needs it, converted; throws InputError naming
-/// what is wrong first: too many points, not organized, big-endian, data length not matching
+/// A camera cloud message as the pipeline needs it, organized or not (the stages that work on
+/// the pixel grid lay an unorganized one out on its camera's, CameraModel), converted; throws
+/// InputError naming what is wrong first: too many points, big-endian, data length not matching
 /// width x height (row_step, point_step), float32 x, y, z (count 1) and an rgb (float32 or
 /// uint32) or rgba (uint32) field missing, of another type or not inside the point. Never
 /// reads outside `msg.data`.
