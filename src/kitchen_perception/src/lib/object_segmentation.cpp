@@ -271,8 +271,9 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
     return segmentOrganized(cloud, surfaces, viewpoint);
   requireUsable(cloud, "ObjectSegmentation", 1);
   const GridProjection projection(cloud, camera);
-  const double resolution =
-      std::min(1.0, static_cast<double>(camera.fx) * camera.fy / (kReferenceFocalLength * kReferenceFocalLength));
+  // Points per steradian: fx fy pixels, each holding a point and hiding others.
+  const double density = static_cast<double>(camera.fx) * camera.fy / projection.heldFraction();
+  const double resolution = std::min(1.0, density / (kReferenceFocalLength * kReferenceFocalLength));
   const int min_points = std::max(1, static_cast<int>(std::ceil(params_.min_points * resolution)));
   // min_points counts input points: a grid holding fewer has as many fewer pixels.
   ObjectSegmentationParams on_grid = params_;
