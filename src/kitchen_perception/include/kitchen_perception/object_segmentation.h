@@ -113,10 +113,11 @@ public:
 
   /// An unorganized cloud laid out on `camera`'s pixel grid (GridProjection)
   /// and segmented there; the indices still refer to the input's points.
-  /// `min_points` is set for a Kinect v2 image (kReferenceFocalLength): a grid
-  /// of fewer pixels per radian sees an object with fewer points, (fx fy /
-  /// kReferenceFocalLength^2) as many, and the bound shrinks with it (a sparse
-  /// cloud's objects would fall below it). An organized cloud is segmented as
+  /// `min_points` is set for a Kinect v2 image (kReferenceFocalLength^2 points
+  /// per steradian): a sparser cloud has fewer points on an object, so the
+  /// bound shrinks with its points per steradian as the camera sees them
+  /// (fx fy over the fraction of the points the grid holds), else a sparse
+  /// cloud's objects would fall below it. An organized cloud is segmented as
   /// it is, seen from the camera's position (its parameters are its site's).
   std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const PinholeCamera& camera) const;
