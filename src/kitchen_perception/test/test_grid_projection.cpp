@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <random>
 
 using namespace kitchen_perception;
@@ -146,6 +149,25 @@ TEST(UnorganizedSegmentation, FindsTheSameObjectsAsTheOrganizedCloud)
     EXPECT_TRUE(std::is_sorted(o.indices.begin(), o.indices.end()));
 }
 
+/// Four objects, each mostly (90 %) the points of one of the scene's objects, all different.
+void expectTheFourObjects(const std::vector<Object>& objects, const std::vector<int>& labels)
+{
+  ASSERT_EQ(objects.size(), 4u);
+  std::set<int> found;
+  for (const Object& o : objects)
+  {
+    std::map<int, int> votes;
+    for (int i : o.indices)
+      ++votes[labels[i]];
+    const auto best = std::max_element(votes.begin(), votes.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_GE(best->first, SyntheticScene::kObjectLabel);
+    EXPECT_GT(best->second, 0.9 * o.indices.size());  // a coarser grid than the camera's: rougher borders
+    found.insert(best->first);
+  }
+  EXPECT_EQ(found.size(), 4u);
+}
+
 // A world-frame cloud (z up) in shuffled order, no pose, the site's crop: seen
 // from above the table, the same four objects, their indices into the input.
 TEST(UnorganizedSegmentation, SegmentsAShuffledWorldFrameCloudWithoutAPose)
@@ -168,20 +190,58 @@ TEST(UnorganizedSegmentation, SegmentsAShuffledWorldFrameCloudWithoutAPose)
   }
   PipelineParams params;
   params.preprocessor.min_z = scene.tableTop() - 0.1;
-  const std::vector<Object> objects = Pipeline(params).run(shuffled).objects;
-  ASSERT_EQ(objects.size(), 4u);
-  std::set<int> found;
-  for (const Object& o : objects)
+  expectTheFourObjects(Pipeline(params).run(shuffled).objects, shuffled_labels);
+}
+
+// A voxelized world-frame cloud, no pose (1 cm voxels: under a third of the camera's points,
+// as in a merged or filtered cloud): the objects have about 200 points, fewer than
+// min_points counts for a Kinect v2, which shrinks with the points per steradian; all four
+// are found.
+TEST(UnorganizedSegmentation, FindsTheObjectsOfASparseVoxelizedCloud)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera camera = test::tableCamera(scene);
+  std::vector<int> labels;
+  const Cloud::Ptr world = test::toWorld(*scene.render(camera, test::kNoise, 7, &labels), camera);
+  // Each voxel's centroid, labelled by the most of its points.
+  const float kVoxel = 0.01f;
+  struct Voxel
   {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    int count = 0;
     std::map<int, int> votes;
-    for (int i : o.indices)
-      ++votes[shuffled_labels[i]];
-    const auto best = std::max_element(votes.begin(), votes.end(),
-                                       [](const auto& a, const auto& b) { return a.second < b.second; });
-    EXPECT_GE(best->first, SyntheticScene::kObjectLabel);
-    EXPECT_GT(best->second, 0.9 * o.indices.size());  // a coarser grid than the camera's: rougher borders
-    found.insert(best->first);
+  };
+  std::map<std::array<int, 3>, Voxel> voxels;
+  std::size_t on_table = 0;  // in the volume of interest (the default crop box, from below the table top)
+  for (std::size_t i = 0; i < world->size(); ++i)
+  {
+    const Eigen::Vector3f p = (*world)[i].getVector3fMap();
+    if (isFinite((*world)[i]) && p.z() > scene.tableTop() - 0.1f && p.head<2>().cwiseAbs().maxCoeff() < 1.f)
+    {
+      ++on_table;
+      const std::array<int, 3> key = { static_cast<int>(std::floor(p.x() / kVoxel)),
+                                       static_cast<int>(std::floor(p.y() / kVoxel)),
+                                       static_cast<int>(std::floor(p.z() / kVoxel)) };
+      Voxel& voxel = voxels[key];
+      voxel.sum += p;
+      ++voxel.count;
+      ++voxel.votes[labels[i]];
+    }
   }
-  EXPECT_EQ(found.size(), 4u);
+  Cloud::Ptr sparse(new Cloud);
+  std::vector<int> sparse_labels;
+  for (const auto& [key, voxel] : voxels)
+  {
+    PointT p;
+    p.getVector3fMap() = voxel.sum / static_cast<float>(voxel.count);
+    sparse->push_back(p);
+    sparse_labels.push_back(std::max_element(voxel.votes.begin(), voxel.votes.end(), [](const auto& a, const auto& b) {
+                              return a.second < b.second;
+                            })->first);
+  }
+  ASSERT_LT(sparse->size(), on_table / 3);
+  PipelineParams params;
+  params.preprocessor.min_z = scene.tableTop() - 0.1;
+  expectTheFourObjects(Pipeline(params).run(sparse).objects, sparse_labels);
 }
 }  // namespace
