@@ -13,7 +13,8 @@ import numpy as np
 import rospy
 import rostest
 from kitchen_diagnostics import testing
-from kitchen_diagnostics.testing import XYZ, BadInputCase, InputStatus, now, short_data, wait_for_subscribers, wait_until
+from kitchen_diagnostics.testing import (XYZ, BadInputCase, InputStatus, now, short_data, wait_for_subscribers,
+                                         wait_until)
 from kitchen_msgs.msg import ObjectArray
 from sensor_msgs.msg import CameraInfo, PointCloud2
 

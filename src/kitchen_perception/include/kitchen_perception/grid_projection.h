@@ -103,7 +103,10 @@ public:
   /// `organized` itself; it must outlive the grid.
   explicit PixelGrid(const Cloud& organized) : cloud_(&organized) {}
   /// `cloud` on `camera`'s grid; `cloud` must outlive the grid.
-  PixelGrid(const Cloud& cloud, const PinholeCamera& camera) : cloud_(&cloud), projection_(std::in_place, cloud, camera) {}
+  PixelGrid(const Cloud& cloud, const PinholeCamera& camera)
+    : cloud_(&cloud), projection_(std::in_place, cloud, camera)
+  {
+  }
 
   /// The organized cloud.
   const Cloud& grid() const { return projection_ ? projection_->grid() : *cloud_; }

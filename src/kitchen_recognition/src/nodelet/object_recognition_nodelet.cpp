@@ -4,8 +4,8 @@
 // with label, label_confidence, shape and shape_confidence filled. An
 // unorganized cloud is recognised on the pixel grid the segmentation laid it
 // out on (kitchen_perception's CameraModel, ~camera_info). Frames that cannot
-// be recognised (an empty cloud, no transform, a repeated stamp) are dropped, objects that
-// cannot (indices outside the cloud, too few finite points) are marked unknown;
+// be recognised (an empty cloud, no transform, a repeated stamp) are dropped,
+// objects that cannot (indices outside the cloud, too few finite points) are marked unknown;
 // both are reported in /diagnostics ("<nodelet>: input").
 #include "kitchen_recognition/recogniser.h"
 #include "kitchen_recognition/temporal_smoothing.h"
@@ -80,9 +80,9 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     Eigen::Isometry3f camera_pose;
     geometry(header, up, camera_pose);
     // ObjectView works on the pixel grid: an unorganized cloud on the segmentation's.
-    const kitchen_perception::PixelGrid grid = cloud.height > 1 ?
-                                                   kitchen_perception::PixelGrid(cloud) :
-                                                   kitchen_perception::PixelGrid(cloud, camera_model_.camera(cloud, camera_pose, up));
+    using kitchen_perception::PixelGrid;
+    const PixelGrid grid =
+        cloud.height > 1 ? PixelGrid(cloud) : PixelGrid(cloud, camera_model_.camera(cloud, camera_pose, up));
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(objects));
     const std::string problems = label(grid, up, camera_pose.translation(), output->objects);
     publisher_.publish(output);
@@ -132,8 +132,8 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
 
   /// Fills label, shape and their confidences of each object (unknown for one that cannot be
   /// recognised), smoothed over the frames; returns why objects were not recognised.
-  std::string label(const kitchen_perception::PixelGrid& grid, const Eigen::Vector3f& up, const Eigen::Vector3f& viewpoint,
-                    std::vector<kitchen_msgs::Object>& objects)
+  std::string label(const kitchen_perception::PixelGrid& grid, const Eigen::Vector3f& up,
+                    const Eigen::Vector3f& viewpoint, std::vector<kitchen_msgs::Object>& objects)
   {
     std::string problems;
     std::vector<std::size_t> recognised;
