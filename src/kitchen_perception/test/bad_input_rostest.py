@@ -115,6 +115,12 @@ class BadInput(BadInputCase):
         from_info = self.objects_of(cloud(self.points, now(), organized=False))
         self.assert_same_objects(from_info, organized, 'camera_info')
 
+    def test_all_nan_unorganized_cloud(self):
+        self.check(cloud(np.full((HEIGHT, WIDTH, 4), np.nan, np.float32), now(), organized=False), 'NaN')
+
+    def test_ten_times_oversized_unorganized_cloud(self):
+        self.check(cloud(scene_points(512 * 10, 424), now(), organized=False), 'larger than the limit')
+
     def test_cloud_without_rgb(self):
         self.check(cloud(self.points, now(), fields=XYZ), 'rgb')
 

@@ -83,6 +83,11 @@ class BadInput(BadInputCase):
                            'object 0 not recognised')
         self.assertEqual(self.output(stamp).objects[0].label, 'unknown', 'an object of NaN points was named')
 
+    def test_all_nan_unorganized_cloud(self):
+        stamp = now()
+        self.check_dropped(cloud(np.full((HEIGHT, WIDTH, 4), np.nan, np.float32), stamp, FRAME, organized=False),
+                           good_frame(stamp)[1], 'every point is NaN')
+
     def recognised(self, cloud_msg, objects):
         """The first object of the frame as it came out (None if it did not within 10 s)."""
         self.publish(cloud_msg, objects)
