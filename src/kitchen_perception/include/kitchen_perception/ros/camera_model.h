@@ -17,10 +17,10 @@ PinholeCamera pinholeFromInfo(const sensor_msgs::CameraInfo& info, const Eigen::
 
 /// The camera an unorganized cloud is laid out through, one rule for every nodelet that works
 /// on the pixel grid (object segmentation, recognition), so that they see the same pixels: the
-/// intrinsics of the latest camera_info when the cloud lies in front of the camera's pose
-/// (seenFrom: a camera cloud whose NaNs were removed, or cropped), else projectionCamera (the
-/// intrinsics fitted to the points, also without camera_info). Points outside the camera_info
-/// image belong to no object. Thread-safe.
+/// intrinsics of the latest camera_info at the camera's pose when 95 % of the points fall in
+/// its image (a camera cloud whose NaNs were removed, or cropped; the few others belong to no
+/// object), else projectionCamera (the intrinsics fitted to the points, also without
+/// camera_info: a cloud merged from several cameras). Thread-safe.
 class CameraModel
 {
 public:
