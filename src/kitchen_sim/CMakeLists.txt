@@ -8,6 +8,7 @@ catkin_package()
 catkin_install_python(PROGRAMS
   scripts/bench_render
   scripts/make_recognition_dataset
+  scripts/make_segmentation_dataset
   scripts/record
   scripts/render
   scripts/sim_node

@@ -14,7 +14,7 @@ def add_scene_arguments(parser):
     """Options shared by render, bench_render, record and sim_node."""
     parser.add_argument('--seed', type=int, default=0, help='scene seed: everything random derives from it')
     parser.add_argument('--task', default='static',
-                        help="static, sequence, capture or an action of the master sequences (coffee, cereals, cacao)")
+                        help="static, clutter, sequence, capture or an action of the master sequences (coffee, cereals, cacao)")
     parser.add_argument('--kitchen', default=DEFAULT_KITCHEN, help='kitchen YAML (default: config/kitchen.yaml)')
     parser.add_argument('--camera-config', default=DEFAULT_CAMERAS, help='cameras YAML (default: config/cameras.yaml)')
     parser.add_argument('--master-sequences', default=None, help='A2SN master sequences YAML (default: the a2sn package\'s)')
@@ -24,7 +24,8 @@ def add_scene_arguments(parser):
     parser.add_argument('--object', default=None,
                         help='capture: the object alone on the table, turned by the hand (default: no object, '
                              'the hand alone over the empty table: the reject class)')
-    parser.add_argument('--objects', default=None, help='static: the objects on the table, A,B,... (default: all)')
+    parser.add_argument('--objects', default=None,
+                        help='static: the objects on the table, A,B,... (default: all); clutter: their number (default 14)')
 
 
 def staged_objects(args):
@@ -36,8 +37,8 @@ def staged_objects(args):
             raise ConfigError('--object is for --task capture')
         return [args.object]
     if args.objects is not None:
-        if args.task != 'static':
-            raise ConfigError('--objects is for --task static')
+        if args.task not in ('static', 'clutter'):
+            raise ConfigError('--objects is for --task static or clutter')
         names = [name.strip() for name in args.objects.split(',') if name.strip()]
         if not names:
             raise ConfigError('--objects names no object')

@@ -32,16 +32,22 @@ TIME_STREAM = 9
 ILLUMINATION_PERIOD_S = 40.0   # the simulator's default colour.illumination_period_s
 
 
-def write_pcd(path, points, bgr):
-    """Binary organized PCD with fields x y z rgb (PCL's packed float rgb)."""
+def write_pcd(path, points, bgr, label=None):
+    """Binary organized PCD with fields x y z rgb (PCL's packed float rgb), and a uint32 label
+    field (mOSD's format) when label (h, w) is given."""
     height, width = points.shape[:2]
     rgb = (bgr[..., 2].astype(np.uint32) << 16) | (bgr[..., 1].astype(np.uint32) << 8) | bgr[..., 0].astype(np.uint32)
-    data = np.empty((height, width), dtype=[('x', '<f4'), ('y', '<f4'), ('z', '<f4'), ('rgb', '<u4')])
+    fields = [('x', '<f4'), ('y', '<f4'), ('z', '<f4'), ('rgb', '<u4')] + ([('label', '<u4')] if label is not None else [])
+    data = np.empty((height, width), dtype=fields)
     data['x'], data['y'], data['z'] = points[..., 0], points[..., 1], points[..., 2]
     data['rgb'] = rgb
-    header = ('# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\n'
-              'TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary\n'
-              % (width, height, width * height))
+    if label is not None:
+        data['label'] = label
+    count = len(fields)
+    header = ('# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS %s\nSIZE %s\n'
+              'TYPE %s\nCOUNT %s\nWIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary\n'
+              % (' '.join(name for name, _ in fields), ' '.join(['4'] * count), 'F F F F' + ' U' * (count - 4),
+                 ' '.join(['1'] * count), width, height, width * height))
     with open(path, 'wb') as out:
         out.write(header.encode('ascii'))
         out.write(data.tobytes())

@@ -184,7 +184,7 @@ class Kitchen:
         self.wall_y = room.number('wall_y', 0.75)
         self.wall_colour = room.colour('wall_colour', '#e6e2d8')
 
-    def _read_object(self, index, name, entry):
+    def _read_object(self, index, name, entry, on_shelf=True):
         shape = entry.string('shape', choices=SHAPES)
         category = entry.string('category', 'cylinder' if shape == 'cylinder' else 'box', choices=('box', 'cylinder'))
         bands = []
@@ -212,6 +212,8 @@ class Kitchen:
             size, parts = self._cylinder_parts(entry, diameter, height, material, label)
         if np.any(size <= 0):
             raise entry.error('size', 'sizes must be positive')
+        if not on_shelf:
+            return ObjectModel(name, index, shape, category, size, parts, None)
         shelf = entry.string('shelf')
         if shelf not in self.shelves:
             raise entry.error('shelf', 'unknown shelf %r (known: %s)' % (shelf, ', '.join(self.shelves)))
@@ -263,6 +265,21 @@ class Kitchen:
         if not (-half[0] <= x0 < x1 <= half[0] and -half[1] <= y0 < y1 <= half[1]):
             raise placement.error(key, '[x0, x1, y0, y1] must be an area of the table top')
         return np.array([x0, x1, y0, y1])
+
+    def add_table_objects(self, path, names):
+        """Appends the named objects of an objects file (kitchen.yaml's format, no shelf) that the
+        kitchen does not have yet, with the next labels: objects only a staged scene puts on the
+        table, so they have no home pose (shelf_poses None)."""
+        entries = dict(load_yaml(path).items('objects'))
+        for name in names:
+            if name in self.by_name:
+                continue
+            if name not in entries:
+                raise ConfigError('%s: no object %r (known: %s)' % (path, name, ', '.join(sorted(entries))))
+            obj = self._read_object(len(self.objects), name, entries[name], on_shelf=False)
+            self.objects.append(obj)
+            self.by_name[name] = obj
+            self.shelf_poses[name] = None
 
     # -- derived ---------------------------------------------------------------
 

@@ -24,13 +24,14 @@ from a2sn.errors import A2SNError
 from a2sn.sequences import load_master_sequences as read_master_sequences
 from scipy.spatial.transform import Rotation, Slerp
 
+from .clutter import choose_objects, clutter_count, clutter_layout
 from .config import ConfigError, DEFAULT_MASTER_SEQUENCES
 from .geometry import Pose, rot_axis, smoothstep
 from .person import Person
 
 TASK_STREAM = 2           # rng stream of the task script (see camera.CALIBRATION_STREAM)
 PRESENT, MOVING = 1, 2    # event kinds (DESIGN.md): event id = object id * 10 + kind
-TASKS = ('static', 'sequence', 'capture')   # besides the actions of the master-sequences file
+TASKS = ('static', 'sequence', 'capture', 'clutter')   # besides the actions of the master-sequences file
 
 SceneState = collections.namedtuple('SceneState', 'time objects hand carried events action')
 """objects: {name: Pose}; hand: Pose or None (nobody there); carried: object name or None;
@@ -339,25 +340,35 @@ def static_scene(kitchen, task_objects, rng, names=None):
                 script.on_table.append(obj.name)
         except ConfigError:
             continue
-        timeline = script.timeline
-        timeline.keys = []
-        for obj in placed:
-            timeline.rests[obj.name] = [(-np.inf, script.pose[obj.name])]
-            script._event(obj.name, PRESENT, -np.inf, np.inf)
-        return timeline
+        return still_scene(script, {obj.name: script.pose[obj.name] for obj in placed})
     raise ConfigError('%s: the objects do not fit in placement.static_region' % kitchen.path)
+
+
+def still_scene(script, poses):
+    """The Timeline of a scene where nothing moves and nobody is there: the objects at poses, present throughout."""
+    timeline = script.timeline
+    timeline.keys = []
+    for name, pose in poses.items():
+        timeline.rests[name] = [(-np.inf, pose)]
+        script._event(name, PRESENT, -np.inf, np.inf)
+    return timeline
 
 
 def build_timeline(kitchen, task, seed, master_sequences=None, count=3, objects=None):
     """The Timeline of task ('static', 'sequence', 'capture' or an action of the master sequences) from the seed.
 
     objects: the names a static scene puts on the table (None: all), the one object of a capture
-    (None: the hand alone over the empty table)."""
+    (None: the hand alone over the empty table), the number of objects of a clutter scene
+    (clutter.clutter_count)."""
     from .staging import capture_timeline
     rng = np.random.default_rng([seed, TASK_STREAM])
     task_objects, generators = load_master_sequences(master_sequences)
     if task == 'static':
         return static_scene(kitchen, task_objects, rng, objects)
+    if task == 'clutter':
+        names = choose_objects(kitchen, rng, clutter_count(objects))
+        poses = clutter_layout(kitchen, names, rng)
+        return still_scene(Script(kitchen, task_objects, rng), poses)    # after choose_objects: it adds objects
     if task == 'capture':
         if objects and len(objects) > 1:
             raise ConfigError('a capture stages one object alone, not %d' % len(objects))
