@@ -60,6 +60,7 @@ add_library(${PROJECT_NAME}
   src/lib/plane_segmentation.cpp
   src/lib/preprocessor.cpp
   src/lib/registrar.cpp
+  src/lib/segmentation_score.cpp
   src/lib/surface_segmentation.cpp
   src/lib/synthetic_scene.cpp
 )
@@ -110,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_plane_segmentation.cpp
     test/test_preprocessor.cpp
     test/test_registrar.cpp
+    test/test_segmentation_score.cpp
     test/test_segmentation_steps.cpp
     test/test_surface_segmentation.cpp
   )

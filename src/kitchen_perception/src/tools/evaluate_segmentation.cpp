@@ -2,9 +2,11 @@
 // of the segmentation on a folder of labelled mOSD-format scenes.
 #include "kitchen_perception/pipeline.h"
 #include "kitchen_perception/pcd_file.h"
+#include "kitchen_perception/segmentation_score.h"
 #include "kitchen_perception/tool_util.h"
 #include "cloud_overlay.h"
 
+#include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -24,7 +26,9 @@ const char* kUsage =
     "  Segments every .pcd file of a folder of mOSD-format scenes (a uint32 label field;\n"
     "  organized or not) with no world transform and matches the objects to the labels\n"
     "  (object id = label / 10 for labels >= 20) by point-set IoU. Scenes named learnN or\n"
-    "  testN are also counted in mOSD's groups.";
+    "  testN are also counted in mOSD's groups. A scene NAME.pcd with a NAME.json of true\n"
+    "  object centres (objects[].id, .centre; kitchen_sim make_segmentation_dataset) also\n"
+    "  gets the mean distance of the matched objects' box centres from them.";
 
 /// A group of mOSD's scenes (README_mOSD.md): `set`N for N in first..last.
 struct Group
@@ -39,23 +43,7 @@ const Group kGroups[] = { { "learn", "boxes", 0, 16 },     { "learn", "stacked",
                           { "test", "occluded", 24, 30 },  { "test", "cylinders", 31, 42 },
                           { "test", "mixed", 43, 54 },     { "test", "complex", 55, 65 } };
 
-struct Counts
-{
-  int ground_truth = 0, predicted = 0, matched_gt = 0, matched_pred = 0;
-  double iou_sum = 0.0;       ///< over matched ground-truth objects
-  double best_iou_sum = 0.0;  ///< over all ground-truth objects, 0 for one no prediction overlaps
-  void add(const Counts& o)
-  {
-    ground_truth += o.ground_truth;
-    predicted += o.predicted;
-    matched_gt += o.matched_gt;
-    matched_pred += o.matched_pred;
-    iou_sum += o.iou_sum;
-    best_iou_sum += o.best_iou_sum;
-  }
-  double precision() const { return predicted ? static_cast<double>(matched_pred) / predicted : 1.0; }
-  double recall() const { return ground_truth ? static_cast<double>(matched_gt) / ground_truth : 1.0; }
-};
+using Counts = kp::SegmentationCounts;
 
 struct Scene
 {
@@ -67,42 +55,32 @@ struct Scene
   std::array<double, kp::kStageCount> ms{};
 };
 
-/// Matches predictions to ground-truth objects at IoU >= threshold.
-Counts score(const std::vector<uint32_t>& labels, const std::vector<kp::Object>& objects, double threshold)
+/// The true object centres of a scene's sidecar `NAME.json` (kitchen_sim's
+/// make_segmentation_dataset: objects[].id and .centre in the cloud's frame); none without one.
+std::map<int, Eigen::Vector3f> trueCentres(const fs::path& json)
 {
-  std::map<int, int> gt_size;  // object id -> points
-  for (uint32_t l : labels)
-    if (l >= 20)
-      ++gt_size[static_cast<int>(l / 10)];
-  Counts c;
-  c.ground_truth = static_cast<int>(gt_size.size());
-  c.predicted = static_cast<int>(objects.size());
-  std::map<int, double> best_for_gt;
-  for (const kp::Object& o : objects)
+  std::map<int, Eigen::Vector3f> centres;
+  if (!fs::exists(json))
+    return centres;
+  cv::FileStorage fs;
+  try
   {
-    std::map<int, int> overlap;
-    for (int i : o.indices)
-      if (labels[i] >= 20)
-        ++overlap[static_cast<int>(labels[i] / 10)];
-    double best = 0.0;
-    for (const auto& [id, inter] : overlap)
-    {
-      const double iou = static_cast<double>(inter) / (gt_size[id] + static_cast<int>(o.indices.size()) - inter);
-      best = std::max(best, iou);
-      best_for_gt[id] = std::max(best_for_gt[id], iou);
-    }
-    c.matched_pred += best >= threshold;
+    fs.open(json.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_JSON);
   }
-  for (const auto& [id, iou] : best_for_gt)
+  catch (const cv::Exception&)
   {
-    c.best_iou_sum += iou;
-    if (iou >= threshold)
-    {
-      ++c.matched_gt;
-      c.iou_sum += iou;
-    }
   }
-  return c;
+  if (!fs.isOpened())
+    throw std::runtime_error(json.string() + ": not valid JSON");
+  for (const cv::FileNode& object : fs["objects"])
+  {
+    const cv::FileNode centre = object["centre"];
+    if (!object["id"].isInt() || !centre.isSeq() || centre.size() != 3)
+      throw std::runtime_error(json.string() + ": objects[] need an integer id and a centre of 3 numbers");
+    centres[static_cast<int>(object["id"])] = Eigen::Vector3f(static_cast<float>(centre[0]), static_cast<float>(centre[1]),
+                                                              static_cast<float>(centre[2]));
+  }
+  return centres;
 }
 
 void writeCounts(kp::tools::Json& j, const Counts& c)
@@ -112,6 +90,7 @@ void writeCounts(kp::tools::Json& j, const Counts& c)
   j.key("recall").value(c.recall());
   j.key("mean_matched_iou").value(c.matched_gt ? c.iou_sum / c.matched_gt : 0.0);
   j.key("mean_best_iou").value(c.ground_truth ? c.best_iou_sum / c.ground_truth : 0.0);
+  j.key("centred").value(c.centred).key("mean_centre_error_m").value(c.meanCentreError());
 }
 
 /// A scene named by its file: mOSD's set and number for learnN and testN.
@@ -162,7 +141,7 @@ void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double
   const kp::PipelineResult result = pipeline.run(cloud);
   scene.width = cloud->width;
   scene.height = cloud->height;
-  scene.counts = score(labels, result.objects, threshold);
+  scene.counts = kp::scoreSegmentation(labels, result.objects, threshold, trueCentres(dir / (scene.name + ".json")));
   scene.ms = result.milliseconds;
   if (!png_dir.empty())
     cv::imwrite((fs::path(png_dir) / (scene.name + ".png")).string(), kp::tools::overlayAnyCloud(*cloud, result.objects));
@@ -170,8 +149,11 @@ void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double
 
 void printRow(const std::string& name, std::size_t scenes, const Counts& c)
 {
-  std::printf("%-14s %7zu %3d %5d %9.1f%% %6.1f%% %9.3f\n", name.c_str(), scenes, c.ground_truth, c.predicted,
+  std::printf("%-14s %7zu %3d %5d %9.1f%% %6.1f%% %9.3f", name.c_str(), scenes, c.ground_truth, c.predicted,
               100 * c.precision(), 100 * c.recall(), c.ground_truth ? c.best_iou_sum / c.ground_truth : 0.0);
+  if (c.centred)
+    std::printf(" %9.1f mm", 1000 * c.meanCentreError());
+  std::printf("\n");
 }
 
 /// Per group of kGroups with scenes here, its counts in the JSON and a row of the table on stdout.
@@ -207,7 +189,7 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
   j.key("overall").beginObject();
   writeCounts(j, total);
   j.endObject().key("groups").beginObject();
-  std::cout << "group           scenes  gt  pred  precision  recall  mean best IoU\n";
+  std::cout << "group           scenes  gt  pred  precision  recall  mean best IoU  centre error\n";
   reportGroups(j, scenes);
   printRow("overall", scenes.size(), total);
   j.endObject().key("scenes").beginArray();
