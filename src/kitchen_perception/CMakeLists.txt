@@ -50,6 +50,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 
 # ROS-free library: one class per stage (include/kitchen_perception/*.h).
 add_library(${PROJECT_NAME}
+  src/lib/colour_edges.cpp
   src/lib/geometry.cpp
   src/lib/grid_projection.cpp
   src/lib/object_box.cpp

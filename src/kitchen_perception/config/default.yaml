@@ -53,6 +53,7 @@ object_segmentation:
   split_concave: true
   concavity_scale: 0.01
   concavity_threshold: 0.004
+  colour_edge: 0.06
   merge_parts: true
   part_height_tolerance: 0.02
   part_max_seen_surface: 0.05

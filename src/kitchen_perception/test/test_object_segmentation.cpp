@@ -19,11 +19,12 @@ protected:
   {
     top_ = scene_.tableTop();
     params_.preprocessor.min_z = top_ - 0.1;  // the table and what stands on it
+    camera_ = test::tableCamera(scene_);
   }
 
   std::vector<Object> segment()
   {
-    const SyntheticCamera camera = test::tableCamera(scene_);
+    const SyntheticCamera& camera = camera_;
     const Cloud::Ptr cloud = scene_.render(camera, test::kNoise, 7, &labels_);
     Pipeline pipeline(params_);
     pipeline.registrar().setInitialTransform(camera.world_from_camera);
@@ -50,6 +51,7 @@ protected:
   }
 
   SyntheticScene scene_;
+  SyntheticCamera camera_;
   float top_ = 0.f;
   PipelineParams params_;
   PipelineResult result_;
@@ -84,6 +86,33 @@ TEST_F(ObjectSegmentationTest, SeparatesTwoTouchingBoxes)
   ASSERT_NE(objectFor(0), objectFor(1));
   EXPECT_NEAR(objectFor(0)->box.dimensions.z(), 0.16, 0.01);
   EXPECT_NEAR(objectFor(1)->box.dimensions.z(), 0.12, 0.01);
+}
+
+// Flush, the lower one nearer the camera: from the kitchen's 2.4 m the crease
+// where its top meets the other's side is too shallow for a concave edge, but
+// their colours differ at it. (Seen from the other side, behind coplanar side
+// faces, only colour would tell them apart: no seam there.)
+TEST_F(ObjectSegmentationTest, SeparatesTouchingBoxesOfTwoColoursFarAway)
+{
+  camera_ = SyntheticCamera::lookingAt(Eigen::Vector3f(-1.2f, -1.2f, top_ + 1.8f), Eigen::Vector3f(0.f, 0.f, top_));
+  params_.object.min_points = 60;
+  scene_.boxes = { { { 0.f, 0.f, top_ + 0.08f }, { 0.1f, 0.1f, 0.16f }, 0.f, 200, 40, 40 },
+                   { { 0.f, -0.1f, top_ + 0.06f }, { 0.1f, 0.1f, 0.12f }, 0.f, 40, 160, 200 } };
+  ASSERT_EQ(segment().size(), 2u);
+  ASSERT_NE(objectFor(0), objectFor(1));
+  params_.object.colour_edge = 0.0;
+  EXPECT_EQ(segment().size(), 1u);  // what the colour seam adds
+}
+
+// A label band: the lower part of a box in another colour, flush with the rest.
+TEST_F(ObjectSegmentationTest, KeepsABoxWithALabelBandWhole)
+{
+  camera_ = SyntheticCamera::lookingAt(Eigen::Vector3f(-1.2f, -1.2f, top_ + 1.8f), Eigen::Vector3f(0.f, 0.f, top_));
+  params_.object.min_points = 60;
+  scene_.boxes = { { { 0.f, 0.f, top_ + 0.04f }, { 0.1f, 0.1f, 0.08f }, 0.3f, 40, 160, 200 },
+                   { { 0.f, 0.f, top_ + 0.12f }, { 0.1f, 0.1f, 0.08f }, 0.3f, 200, 40, 40 } };
+  ASSERT_EQ(segment().size(), 1u);
+  EXPECT_NEAR(segment().front().box.dimensions.z(), 0.16, 0.015);
 }
 
 TEST_F(ObjectSegmentationTest, SeparatesABoxStackedOnABox)

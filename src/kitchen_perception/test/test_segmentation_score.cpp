@@ -21,6 +21,14 @@ std::vector<uint32_t> twoObjects()
   return labels;
 }
 
+void expectCounts(const SegmentationCounts& c, int predicted, int matched_pred, int matched_gt)
+{
+  EXPECT_EQ(c.ground_truth, 2);
+  EXPECT_EQ(c.predicted, predicted);
+  EXPECT_EQ(c.matched_pred, matched_pred);
+  EXPECT_EQ(c.matched_gt, matched_gt);
+}
+
 Object objectOf(int first, int last, const Eigen::Vector3f& centre = Eigen::Vector3f::Zero())
 {
   Object o;
@@ -34,10 +42,7 @@ Object objectOf(int first, int last, const Eigen::Vector3f& centre = Eigen::Vect
 TEST(scoreSegmentation, Exact_Objects_Are_All_Found)
 {
   const SegmentationCounts c = scoreSegmentation(twoObjects(), { objectOf(0, 10), objectOf(10, 20) }, 0.5);
-  EXPECT_EQ(c.ground_truth, 2);
-  EXPECT_EQ(c.predicted, 2);
-  EXPECT_EQ(c.matched_gt, 2);
-  EXPECT_EQ(c.matched_pred, 2);
+  expectCounts(c, 2, 2, 2);
   EXPECT_DOUBLE_EQ(c.precision(), 1.0);
   EXPECT_DOUBLE_EQ(c.recall(), 1.0);
   EXPECT_DOUBLE_EQ(c.best_iou_sum, 2.0);
@@ -48,12 +53,9 @@ TEST(scoreSegmentation, Exact_Objects_Are_All_Found)
 TEST(scoreSegmentation, Merged_Neighbours_Find_Neither)
 {
   // One segment over both objects: IoU 10/20 = 0.5 with each, just enough at 0.5, not at 0.6.
-  const SegmentationCounts at_half = scoreSegmentation(twoObjects(), { objectOf(0, 20) }, 0.5);
-  EXPECT_EQ(at_half.matched_gt, 2);
-  EXPECT_EQ(at_half.matched_pred, 1);
+  expectCounts(scoreSegmentation(twoObjects(), { objectOf(0, 20) }, 0.5), 1, 1, 2);
   const SegmentationCounts stricter = scoreSegmentation(twoObjects(), { objectOf(0, 20) }, 0.6);
-  EXPECT_EQ(stricter.matched_gt, 0);
-  EXPECT_EQ(stricter.matched_pred, 0);
+  expectCounts(stricter, 1, 0, 0);
   EXPECT_DOUBLE_EQ(stricter.recall(), 0.0);
   EXPECT_DOUBLE_EQ(stricter.precision(), 0.0);
 }
@@ -63,9 +65,7 @@ TEST(scoreSegmentation, Split_Object_And_Table_Segment_Are_False_Positives)
   // Object 2 in halves (IoU 0.5 and 0.5 at threshold 0.6: missed), object 3 whole, a table segment.
   const SegmentationCounts c =
       scoreSegmentation(twoObjects(), { objectOf(0, 5), objectOf(5, 10), objectOf(10, 20), objectOf(20, 25) }, 0.6);
-  EXPECT_EQ(c.predicted, 4);
-  EXPECT_EQ(c.matched_pred, 1);
-  EXPECT_EQ(c.matched_gt, 1);
+  expectCounts(c, 4, 1, 1);
   EXPECT_DOUBLE_EQ(c.precision(), 0.25);
   EXPECT_DOUBLE_EQ(c.recall(), 0.5);
   EXPECT_DOUBLE_EQ(c.best_iou_sum, 1.5);

@@ -20,6 +20,7 @@ struct ObjectSegmentationParams
   bool split_concave = true;     ///< split at concave edges (false: plain connected components)
   double concavity_scale = 0.01;      ///< m, half the chord over which concavity is measured
   double concavity_threshold = 0.004; ///< m (up to 1 m range, then growing with it), a point this far behind the chord lies on a concave edge
+  double colour_edge = 0.06;          ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
   bool merge_parts = true;            ///< merge segments that are parts of one object
   double part_height_tolerance = 0.02;  ///< m, parts of one object reach the same height within this
   double part_max_seen_surface = 0.05;  ///< separated parts: fraction of the surface under their union that may be seen
@@ -39,6 +40,7 @@ struct ObjectSegmentationParams
     v("split_concave", split_concave);
     v("concavity_scale", concavity_scale);
     v("concavity_threshold", concavity_threshold);
+    v("colour_edge", colour_edge);
     v("merge_parts", merge_parts);
     v("part_height_tolerance", part_height_tolerance);
     v("part_max_seen_surface", part_max_seen_surface);
@@ -70,7 +72,10 @@ struct Object
 ///     convex edges; touching and stacked objects meet at concave ones;
 ///  4. connected components of the non-edge candidates (neighbours closer than
 ///     the range-dependent `distance_tol`), then the edge pixels join the
-///     nearest component;
+///     nearest component. With `colour_edge`, colour seams cut too where the
+///     surface bends in slightly (touching objects of different colours), and
+///     the pieces of one component are joined again where the lower stands
+///     over the upper's footprint (the bands and lid of one object);
 ///  5. parts of one object are merged (`merge_parts`): the inside and outside
 ///     of a round container, cut apart by its rim or by missing returns (their
 ///     top edges lie on one circle; pieces of half `min_points` count), and the

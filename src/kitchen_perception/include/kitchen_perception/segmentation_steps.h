@@ -79,6 +79,14 @@ private:
   float distance_tol_;
 };
 
+/// Step 3b: kept candidates within a pixel of a pixel of `creases` whose
+/// right or lower neighbour, linked in 3D, differs in rg chromaticity
+/// (averaged over 3x3) by more than `threshold`; dark pixels, whose
+/// chromaticity is noise, make none. The seams of touching objects of
+/// different colours, and the label bands and lids of one object.
+PixelMask findColourEdges(int width, int height, const Cloud& cloud, const Candidates& candidates,
+                          const PixelLinks& linked, float threshold, const PixelMask& creases);
+
 /// Step 4a: per pixel, the connected component (4-neighbours joined by
 /// `linked`) of the kept non-edge pixels, named by one of its pixels; -1 for
 /// edge and dropped pixels.
@@ -98,6 +106,25 @@ struct Segments
   std::vector<std::vector<int>> members;
 };
 Segments numberSegments(const std::vector<int>& component);
+
+/// Step 4c: neighbouring segments of one `geometric_component` (step 4
+/// without colour edges) that colour edges split are joined again when most
+/// points of one stand over the other's footprint (the bands and lid of one
+/// object), not when they stand side by side (touching objects). Pieces
+/// left with fewer than `min_points` join their component's neighbour they
+/// share most linked pixel pairs with.
+void joinColourBands(int width, int height, const Cloud& cloud, const std::vector<Surface>& surfaces,
+                     const std::vector<int>& stands_on, const PixelLinks& linked,
+                     const std::vector<int>& geometric_component, int min_points, Segments& segments);
+
+/// Steps 3b-4c together (`colour_edge` > 0): the segments of step 4 with
+/// the colour seams cut too, creases for them found at a fifth of
+/// `concavity_threshold`; `concave_edge` and `geometric_component` are step 3's
+/// and step 4's.
+Segments splitAtColourSeams(const ObjectSegmentationParams& params, const Cloud& cloud,
+                            const std::vector<Surface>& surfaces, const SurfaceOfPixel& surface_of,
+                            const Candidates& candidates, float focal, const PixelLinks& linked,
+                            const PixelMask& concave_edge, const std::vector<int>& geometric_component);
 
 // Step 5: parts of one object merged (part_merging.cpp).
 

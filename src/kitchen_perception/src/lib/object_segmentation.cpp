@@ -295,7 +295,10 @@ std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, con
   const steps::PixelLinks linked(cloud, candidates, params_.distance_tol);
   std::vector<int> component = steps::connectComponents(width, height, candidates.keep, edge, linked);
   steps::attachEdgePixels(width, height, edge, linked, component);
-  steps::Segments segments = steps::numberSegments(component);
+  steps::Segments segments =
+      params_.colour_edge > 0 ?
+          steps::splitAtColourSeams(params_, cloud, surfaces, surface_of, candidates, focal, linked, edge, component) :
+          steps::numberSegments(component);
   if (params_.merge_parts)
     steps::mergeParts(params_, cloud, surfaces, viewpoint, surface_of, linked, segments);
 

@@ -138,12 +138,19 @@ def parse_seeds(text):
         raise argparse.ArgumentTypeError('expected START:END or a comma-separated list, got %r' % text) from None
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(prog='make_recognition_dataset', description=__doc__,
+def dataset_parser(prog, description, out_help, seeds, seeds_note=''):
+    """The options every dataset tool of the simulator has: --out and --seeds (default `seeds`)."""
+    parser = argparse.ArgumentParser(prog=prog, description=description,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--out', required=True, help='output directory (views/*.pcd, views/*.json, dataset.json)')
-    parser.add_argument('--seeds', type=parse_seeds, default=parse_seeds('0:100'),
-                        help='scene seeds, START:END (END excluded) or a list (default 0:100)')
+    parser.add_argument('--out', required=True, help=out_help)
+    parser.add_argument('--seeds', type=parse_seeds, default=parse_seeds(seeds),
+                        help='scene seeds, START:END (END excluded) or a list (default %s%s)' % (seeds, seeds_note))
+    return parser
+
+
+def main(argv=None):
+    parser = dataset_parser('make_recognition_dataset', __doc__,
+                            'output directory (views/*.pcd, views/*.json, dataset.json)', '0:100')
     parser.add_argument('--frames-per-seed', type=int, default=1,
                         help='frames per scene at different times: new sensor noise and room light (default 1)')
     parser.add_argument('--camera-jitter', type=float, default=0.1,

@@ -24,7 +24,7 @@ import sys
 import numpy as np
 
 from .config import ConfigError
-from .recognition_dataset import parse_seeds, write_pcd
+from .recognition_dataset import dataset_parser, write_pcd
 from .scene import TABLE
 from .simulator import Simulator
 
@@ -113,11 +113,8 @@ def make_dataset(out, seeds, task='clutter', counts=(12, 16), clean=False, camer
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog='make_segmentation_dataset', description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--out', required=True, help='output folder (TASK_seedNNNNN_camN.pcd and .json)')
-    parser.add_argument('--seeds', type=parse_seeds, default=parse_seeds('100:110'),
-                        help='scene seeds, START:END (END excluded) or a list (default 100:110, the held-out ones)')
+    parser = dataset_parser('make_segmentation_dataset', __doc__, 'output folder (TASK_seedNNNNN_camN.pcd and .json)',
+                            '100:110', ', the held-out ones')
     parser.add_argument('--task', default='clutter', choices=('clutter', 'static'), help='the scene (default clutter)')
     parser.add_argument('--objects', type=parse_count_range, default=(12, 16),
                         help='clutter: objects per scene, N or LOW-HIGH drawn per seed (default 12-16)')
