@@ -27,9 +27,9 @@ constexpr float kSeamStep = 0.004f;
 constexpr float kMinBrightness = 60.f;
 /// Colour regions of one object (its bands, its lid) stand on one footprint:
 /// most points of one lie over the other's footprint (its convex hull on the
-/// surface grown by this margin, m, for the depth noise). Touching objects
-/// stand side by side, their footprints only share the seam.
-constexpr double kFootprintMargin = 0.01;
+/// surface grown by this margin, m: twice the depth noise at 2.5 m). Touching
+/// objects stand side by side, their footprints only share the seam.
+constexpr double kFootprintMargin = 0.005;
 constexpr double kSameFootprint = 0.5;
 constexpr double kOutlierShare = 0.05;
 /// The boundary between the colour regions of one object climbs: most steps
