@@ -50,11 +50,17 @@ Candidates removeOutliers(const Cloud& cloud, const std::vector<int>& stands_on,
 /// angle between the rays of pixels a few columns apart (works in any frame).
 float estimateFocalLength(const Cloud& cloud, const Eigen::Vector3f& viewpoint);
 
+/// A slight crease: a point behind the chord by this fraction of the concave
+/// edges' threshold. Where a colour edge lies on one, it is a seam (touching
+/// objects' creases are blurred at 2 m; a flat printed face has none).
+constexpr float kSlightConcavity = 0.2f;
+
 /// Step 3: kept candidates lying `concavity_threshold` behind the chord of
 /// `concavity_scale` to either side in any of four grid directions. `focal`
-/// (pixels per radian) turns the chord's length into pixels.
+/// (pixels per radian) turns the chord's length into pixels. `slight_creases`,
+/// when given, gets the kept candidates on a slight crease (kSlightConcavity).
 PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, float focal,
-                           const ObjectSegmentationParams& params);
+                           const ObjectSegmentationParams& params, PixelMask* slight_creases = nullptr);
 
 /// Whether neighbouring pixels i and j are connected in 3D: j is a kept
 /// candidate within `distance_tol` (scaled by i's range) of i.
@@ -118,13 +124,12 @@ void joinColourBands(int width, int height, const Cloud& cloud, const std::vecto
                      const std::vector<int>& geometric_component, int min_points, Segments& segments);
 
 /// Steps 3b-4c together (`colour_edge` > 0): the segments of step 4 with
-/// the colour seams cut too, creases for them found at a fifth of
-/// `concavity_threshold`; `concave_edge` and `geometric_component` are step 3's
-/// and step 4's.
+/// the colour seams cut too; `concave_edge`, `slight_creases` and
+/// `geometric_component` are step 3's and step 4's.
 Segments splitAtColourSeams(const ObjectSegmentationParams& params, const Cloud& cloud,
                             const std::vector<Surface>& surfaces, const SurfaceOfPixel& surface_of,
-                            const Candidates& candidates, float focal, const PixelLinks& linked,
-                            const PixelMask& concave_edge, const std::vector<int>& geometric_component);
+                            const Candidates& candidates, const PixelLinks& linked, const PixelMask& concave_edge,
+                            const PixelMask& slight_creases, const std::vector<int>& geometric_component);
 
 // Step 5: parts of one object merged (part_merging.cpp).
 

@@ -15,10 +15,6 @@ namespace segmentation_steps
 {
 namespace
 {
-/// A colour edge is a seam only within a pixel of a crease: where the surface
-/// bends inward by this fraction of concavity_threshold (a fifth: touching
-/// objects' creases are blurred at 2 m, a flat printed face has none).
-constexpr double kSeamConcavity = 0.2;
 /// Neighbours this much apart in range (per metre of range: 1 cm at 2.5 m,
 /// four times the depth noise there) lie on two surfaces, one in front.
 constexpr float kSeamStep = 0.004f;
@@ -262,14 +258,12 @@ void joinColourBands(int width, int height, const Cloud& cloud, const std::vecto
 
 Segments splitAtColourSeams(const ObjectSegmentationParams& params, const Cloud& cloud,
                             const std::vector<Surface>& surfaces, const SurfaceOfPixel& surface_of,
-                            const Candidates& candidates, float focal, const PixelLinks& linked,
-                            const PixelMask& concave_edge, const std::vector<int>& geometric_component)
+                            const Candidates& candidates, const PixelLinks& linked, const PixelMask& concave_edge,
+                            const PixelMask& slight_creases, const std::vector<int>& geometric_component)
 {
   const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
-  ObjectSegmentationParams slight = params;
-  slight.concavity_threshold *= kSeamConcavity;
   PixelMask edge = findColourEdges(width, height, cloud, candidates, linked, static_cast<float>(params.colour_edge),
-                                   findConcaveEdges(cloud, candidates, focal, slight));
+                                   slight_creases);
   for (std::size_t i = 0; i < edge.size(); ++i)
     edge[i] |= concave_edge[i];
   std::vector<int> component = connectComponents(width, height, candidates.keep, edge, linked);

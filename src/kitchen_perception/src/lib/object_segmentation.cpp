@@ -134,7 +134,7 @@ float estimateFocalLength(const Cloud& cloud, const Eigen::Vector3f& viewpoint)
 }
 
 PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, float focal,
-                           const ObjectSegmentationParams& params)
+                           const ObjectSegmentationParams& params, PixelMask* slight_creases)
 {
   // For a plane, inverse range is (nearly) affine in the pixel coordinates, so
   // the second difference of 1/r over a chord measures how far the middle
@@ -150,6 +150,9 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
   const float* inverse_range = candidates.inverse_range.data();
   PixelMask edge_mask(cloud.size(), 0);
   std::uint8_t* edge = edge_mask.data();
+  if (slight_creases)
+    slight_creases->assign(cloud.size(), 0);
+  std::uint8_t* slight = slight_creases ? slight_creases->data() : nullptr;
   const int du[4] = { 1, 0, 1, 1 }, dv[4] = { 0, 1, 1, -1 };
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u)
@@ -174,6 +177,8 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
           continue;
         const float behind = (0.5f * (inverse_range[a] + inverse_range[b]) - inverse_range[i]) * r * r;
         edge[i] = behind > threshold;
+        if (slight)
+          slight[i] |= behind > kSlightConcavity * threshold;
       }
     }
   return edge_mask;
@@ -290,15 +295,19 @@ std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, con
   const steps::SurfaceOfPixel surface_of = steps::assignSurfaces(cloud, surfaces, params_);
   const steps::Candidates candidates = steps::removeOutliers(cloud, surface_of.stands_on, viewpoint, params_);
   const float focal = steps::estimateFocalLength(cloud, viewpoint);
-  const steps::PixelMask edge = params_.split_concave ? steps::findConcaveEdges(cloud, candidates, focal, params_) :
-                                                        steps::PixelMask(cloud.size(), 0);
+  const bool colour = params_.colour_edge > 0;
+  steps::PixelMask creases;  // slight ones, where colour seams cut
+  steps::PixelMask edge = params_.split_concave || colour ?
+                              steps::findConcaveEdges(cloud, candidates, focal, params_, colour ? &creases : nullptr) :
+                              steps::PixelMask(cloud.size(), 0);
+  if (!params_.split_concave)
+    edge.assign(edge.size(), 0);
   const steps::PixelLinks linked(cloud, candidates, params_.distance_tol);
   std::vector<int> component = steps::connectComponents(width, height, candidates.keep, edge, linked);
   steps::attachEdgePixels(width, height, edge, linked, component);
   steps::Segments segments =
-      params_.colour_edge > 0 ?
-          steps::splitAtColourSeams(params_, cloud, surfaces, surface_of, candidates, focal, linked, edge, component) :
-          steps::numberSegments(component);
+      colour ? steps::splitAtColourSeams(params_, cloud, surfaces, surface_of, candidates, linked, edge, creases, component) :
+               steps::numberSegments(component);
   if (params_.merge_parts)
     steps::mergeParts(params_, cloud, surfaces, viewpoint, surface_of, linked, segments);
 
