@@ -18,9 +18,10 @@ namespace
 /// Neighbours this much apart in range (per metre of range: 1 cm at 2.5 m,
 /// four times the depth noise there) lie on two surfaces, one in front.
 constexpr float kSeamStep = 0.004f;
-/// r + g + b below which a pixel's chromaticity is mostly noise (black objects):
-/// such pixels make no colour edge.
-constexpr float kMinBrightness = 60.f;
+/// r + g + b (mean over 3x3) below which a pixel's chromaticity is mostly noise:
+/// such pixels make no colour edge. 10 a channel, several times the colour
+/// noise left after the mean: dark brown and black objects still have a colour.
+constexpr float kMinBrightness = 30.f;
 /// Colour regions of one object (its bands, its lid) stand on one footprint:
 /// most points of one lie over the other's footprint (its convex hull on the
 /// surface grown by this margin, m: twice the depth noise at 2.5 m). Touching
