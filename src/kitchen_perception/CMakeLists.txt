@@ -50,6 +50,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 
 # ROS-free library: one class per stage (include/kitchen_perception/*.h).
 add_library(${PROJECT_NAME}
+  src/lib/colour_edges.cpp
   src/lib/geometry.cpp
   src/lib/grid_projection.cpp
   src/lib/object_box.cpp
@@ -60,6 +61,7 @@ add_library(${PROJECT_NAME}
   src/lib/plane_segmentation.cpp
   src/lib/preprocessor.cpp
   src/lib/registrar.cpp
+  src/lib/segmentation_score.cpp
   src/lib/surface_segmentation.cpp
   src/lib/synthetic_scene.cpp
 )
@@ -111,6 +113,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_plane_segmentation.cpp
     test/test_preprocessor.cpp
     test/test_registrar.cpp
+    test/test_segmentation_score.cpp
     test/test_segmentation_steps.cpp
     test/test_surface_segmentation.cpp
   )

@@ -50,11 +50,17 @@ Candidates removeOutliers(const Cloud& cloud, const std::vector<int>& stands_on,
 /// angle between the rays of pixels a few columns apart (works in any frame).
 float estimateFocalLength(const Cloud& cloud, const Eigen::Vector3f& viewpoint);
 
+/// A slight crease: a point behind the chord by this fraction of the concave
+/// edges' threshold. Where a colour edge lies on one, it is a seam (touching
+/// objects' creases are blurred at 2 m; a flat printed face has none).
+constexpr float kSlightConcavity = 0.2f;
+
 /// Step 3: kept candidates lying `concavity_threshold` behind the chord of
 /// `concavity_scale` to either side in any of four grid directions. `focal`
-/// (pixels per radian) turns the chord's length into pixels.
+/// (pixels per radian) turns the chord's length into pixels. `slight_creases`,
+/// when given, gets the kept candidates on a slight crease (kSlightConcavity).
 PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, float focal,
-                           const ObjectSegmentationParams& params);
+                           const ObjectSegmentationParams& params, PixelMask* slight_creases = nullptr);
 
 /// Whether neighbouring pixels i and j are connected in 3D: j is a kept
 /// candidate within `distance_tol` (scaled by i's range) of i.
@@ -79,6 +85,14 @@ private:
   float distance_tol_;
 };
 
+/// Step 3b: kept candidates within a pixel of a pixel of `creases` whose
+/// right or lower neighbour, linked in 3D, differs in rg chromaticity
+/// (averaged over 3x3) by more than `threshold`; dark pixels, whose
+/// chromaticity is noise, make none. The seams of touching objects of
+/// different colours, and the label bands and lids of one object.
+PixelMask findColourEdges(int width, int height, const Cloud& cloud, const Candidates& candidates,
+                          const PixelLinks& linked, float threshold, const PixelMask& creases);
+
 /// Step 4a: per pixel, the connected component (4-neighbours joined by
 /// `linked`) of the kept non-edge pixels, named by one of its pixels; -1 for
 /// edge and dropped pixels.
@@ -98,6 +112,24 @@ struct Segments
   std::vector<std::vector<int>> members;
 };
 Segments numberSegments(const std::vector<int>& component);
+
+/// Step 4c: neighbouring segments of one `geometric_component` (step 4
+/// without colour edges) that colour edges split are joined again when most
+/// points of one stand over the other's footprint (the bands and lid of one
+/// object), not when they stand side by side (touching objects). Pieces
+/// left with fewer than `min_points` join their component's neighbour they
+/// share most linked pixel pairs with.
+void joinColourBands(int width, int height, const Cloud& cloud, const std::vector<Surface>& surfaces,
+                     const std::vector<int>& stands_on, const PixelLinks& linked,
+                     const std::vector<int>& geometric_component, int min_points, Segments& segments);
+
+/// Steps 3b-4c together (`colour_edge` > 0): the segments of step 4 with
+/// the colour seams cut too; `concave_edge`, `slight_creases` and
+/// `geometric_component` are step 3's and step 4's.
+Segments splitAtColourSeams(const ObjectSegmentationParams& params, const Cloud& cloud,
+                            const std::vector<Surface>& surfaces, const SurfaceOfPixel& surface_of,
+                            const Candidates& candidates, const PixelLinks& linked, const PixelMask& concave_edge,
+                            const PixelMask& slight_creases, const std::vector<int>& geometric_component);
 
 // Step 5: parts of one object merged (part_merging.cpp).
 

@@ -32,16 +32,22 @@ TIME_STREAM = 9
 ILLUMINATION_PERIOD_S = 40.0   # the simulator's default colour.illumination_period_s
 
 
-def write_pcd(path, points, bgr):
-    """Binary organized PCD with fields x y z rgb (PCL's packed float rgb)."""
+def write_pcd(path, points, bgr, label=None):
+    """Binary organized PCD with fields x y z rgb (PCL's packed float rgb), and a uint32 label
+    field (mOSD's format) when label (h, w) is given."""
     height, width = points.shape[:2]
     rgb = (bgr[..., 2].astype(np.uint32) << 16) | (bgr[..., 1].astype(np.uint32) << 8) | bgr[..., 0].astype(np.uint32)
-    data = np.empty((height, width), dtype=[('x', '<f4'), ('y', '<f4'), ('z', '<f4'), ('rgb', '<u4')])
+    fields = [('x', '<f4'), ('y', '<f4'), ('z', '<f4'), ('rgb', '<u4')] + ([('label', '<u4')] if label is not None else [])
+    data = np.empty((height, width), dtype=fields)
     data['x'], data['y'], data['z'] = points[..., 0], points[..., 1], points[..., 2]
     data['rgb'] = rgb
-    header = ('# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\n'
-              'TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary\n'
-              % (width, height, width * height))
+    if label is not None:
+        data['label'] = label
+    count = len(fields)
+    header = ('# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS %s\nSIZE %s\n'
+              'TYPE %s\nCOUNT %s\nWIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary\n'
+              % (' '.join(name for name, _ in fields), ' '.join(['4'] * count), 'F F F F' + ' U' * (count - 4),
+                 ' '.join(['1'] * count), width, height, width * height))
     with open(path, 'wb') as out:
         out.write(header.encode('ascii'))
         out.write(data.tobytes())
@@ -132,12 +138,19 @@ def parse_seeds(text):
         raise argparse.ArgumentTypeError('expected START:END or a comma-separated list, got %r' % text) from None
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(prog='make_recognition_dataset', description=__doc__,
+def dataset_parser(prog, description, out_help, seeds, seeds_note=''):
+    """The options every dataset tool of the simulator has: --out and --seeds (default `seeds`)."""
+    parser = argparse.ArgumentParser(prog=prog, description=description,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--out', required=True, help='output directory (views/*.pcd, views/*.json, dataset.json)')
-    parser.add_argument('--seeds', type=parse_seeds, default=parse_seeds('0:100'),
-                        help='scene seeds, START:END (END excluded) or a list (default 0:100)')
+    parser.add_argument('--out', required=True, help=out_help)
+    parser.add_argument('--seeds', type=parse_seeds, default=parse_seeds(seeds),
+                        help='scene seeds, START:END (END excluded) or a list (default %s%s)' % (seeds, seeds_note))
+    return parser
+
+
+def main(argv=None):
+    parser = dataset_parser('make_recognition_dataset', __doc__,
+                            'output directory (views/*.pcd, views/*.json, dataset.json)', '0:100')
     parser.add_argument('--frames-per-seed', type=int, default=1,
                         help='frames per scene at different times: new sensor noise and room light (default 1)')
     parser.add_argument('--camera-jitter', type=float, default=0.1,
