@@ -53,7 +53,7 @@ object_segmentation:
   split_concave: true
   concavity_scale: 0.01
   concavity_threshold: 0.004
-  colour_edge: 0.06
+  colour_edge: 0.06   # on in the kitchen (crowded tables), off in the sensor-frame defaults
   merge_parts: true
   part_height_tolerance: 0.02
   part_max_seen_surface: 0.05

@@ -21,7 +21,7 @@ struct ObjectSegmentationParams
   bool split_concave = true;     ///< split at concave edges (false: plain connected components)
   double concavity_scale = 0.01;      ///< m, half the chord over which concavity is measured
   double concavity_threshold = 0.004; ///< m (up to 1 m range, then growing with it), a point this far behind the chord lies on a concave edge
-  double colour_edge = 0.06;          ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
+  double colour_edge = 0.0;           ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
   bool merge_parts = true;            ///< merge segments that are parts of one object
   double part_height_tolerance = 0.02;  ///< m, parts of one object reach the same height within this
   double part_max_seen_surface = 0.05;  ///< separated parts: fraction of the surface under their union that may be seen
