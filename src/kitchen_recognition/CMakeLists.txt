@@ -21,6 +21,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   roslib
   sensor_msgs
+  std_srvs
   tf2
   tf2_eigen
   tf2_msgs
@@ -35,7 +36,7 @@ generate_dynamic_reconfigure_options(cfg/ObjectRecognition.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics kitchen_msgs nodelet roscpp sensor_msgs
+  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics kitchen_msgs nodelet roscpp sensor_msgs std_srvs
   DEPENDS EIGEN3 OpenCV PCL
 )
 
@@ -111,4 +112,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/object_recognition.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
   add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
   add_rostest(test/lazy_subscription.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
+  add_rostest(test/reload.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()

@@ -31,6 +31,7 @@
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_msgs</depend>
@@ -41,6 +42,7 @@
   <test_depend>kitchen_sim</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
 

@@ -6,6 +6,10 @@
 // unorganized cloud, no transform, a repeated stamp) are dropped, objects that
 // cannot (indices outside the cloud, too few finite points) are marked unknown;
 // both are reported in /diagnostics ("<nodelet>: input").
+//
+// A new model (model_dir or method changed, or ~reload after a lab re-trained into the same
+// directory) is loaded off the frame path and swapped in between two frames; one that does not
+// load leaves the model in use and says why.
 #include "kitchen_recognition/recogniser.h"
 #include "kitchen_recognition/temporal_smoothing.h"
 
@@ -18,12 +22,15 @@
 #include <pcl_ros/point_cloud.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/package.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
 
+#include <future>
 #include <memory>
+#include <mutex>
 
 namespace kitchen_recognition
 {
@@ -33,33 +40,105 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
     publisher_ = advertise<kitchen_msgs::ObjectArray>("output");
+    // On the multi-threaded queue: a reload must not wait for frames, nor frames for a reload.
+    reload_service_ = getMTPrivateNodeHandle().advertiseService("reload", &ObjectRecognitionNodelet::onReload, this);
     // The cloud arrives as PCL's type: inside the camera's manager the calibration's cloud is
     // then passed by pointer, not serialized and converted again (7 MB a frame).
     pairedInputs(std::string("cloud"), std::string("objects"), &ObjectRecognitionNodelet::onFrame);
   }
 
-  /// Loads the model when its directory changed: a ModelError stops the stage at start and
-  /// keeps the previous model (and parameters) later.
+  /// The first model is loaded here (a ModelError stops the stage); a later change of the
+  /// model's directory loads it in the background while the frames keep the model in use.
   void configure(const ObjectRecognitionConfig& config) override
   {
-    const std::string dir =
-        (config.model_dir.empty() ? ros::package::getPath("kitchen_recognition") + "/models" : config.model_dir) +
-        "/" + config.method;
-    if (dir != model_path_)
+    const std::string dir = modelPath(config.model_dir, config.method);
+    bool first, changed;
     {
-      auto recogniser = std::make_unique<Recogniser>(Recogniser::load(dir));
-      NODELET_INFO("loaded the %s recogniser from %s (%zu classes)", recogniser->method().c_str(), dir.c_str(),
-                   recogniser->labels().size());
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      first = !recogniser_;
+      changed = dir != wanted_model_path_;
+      wanted_model_path_ = dir;
+      unknown_threshold_ = float(config.unknown_threshold);
+      if (!first)
+        recogniser_->setUnknownThreshold(unknown_threshold_);
+      TemporalSmoothingParams smoothing;
+      smoothing.weight = float(config.smoothing_weight);
+      smoothing.max_distance = float(config.track_distance);
+      smoother_.setParams(smoothing);
+    }
+    if (first)
+    {
+      const ModelSwap swap = swapModel(dir);
+      if (!swap.loaded)
+        throw ModelError(swap.message);
+    }
+    else if (changed)
+    {
+      // Waits for a load still running only when the directory changed again within one load.
+      background_load_ = std::async(std::launch::async, [this, dir] { swapModel(dir); });
+    }
+    config_ = config;
+  }
+
+  struct ModelSwap
+  {
+    bool loaded;
+    std::string message;  ///< what was loaded, or why nothing was
+  };
+
+  /// Loads the model in `dir` and swaps it in between two frames; a model that does not load
+  /// leaves the one in use. Logs and returns the outcome in one line.
+  ModelSwap swapModel(const std::string& dir)
+  {
+    std::lock_guard<std::mutex> one_load_at_a_time(load_mutex_);
+    std::unique_ptr<Recogniser> recogniser;
+    try
+    {
+      recogniser = std::make_unique<Recogniser>(Recogniser::load(dir));
+    }
+    catch (const std::exception& e)
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      const ModelSwap kept{ false, "the model in " + dir + " did not load" +
+                                       (recogniser_ ? ", the one from " + model_path_ + " is kept" : "") + ": " +
+                                       e.what() };
+      NODELET_ERROR("%s", kept.message.c_str());
+      return kept;
+    }
+    const ModelSwap loaded{ true, "loaded the " + recogniser->method() + " recogniser from " + dir + " (" +
+                                      std::to_string(recogniser->labels().size()) + " classes)" };
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      recogniser->setUnknownThreshold(unknown_threshold_);
       recogniser_ = std::move(recogniser);
       model_path_ = dir;
-      smoother_.reset();
+      smoother_.reset();  // the tracks hold the old model's class probabilities
     }
-    recogniser_->setUnknownThreshold(float(config.unknown_threshold));
-    TemporalSmoothingParams smoothing;
-    smoothing.weight = float(config.smoothing_weight);
-    smoothing.max_distance = float(config.track_distance);
-    smoother_.setParams(smoothing);
-    config_ = config;
+    NODELET_INFO("%s", loaded.message.c_str());
+    return loaded;
+  }
+
+  static std::string modelPath(const std::string& model_dir, const std::string& method)
+  {
+    return (model_dir.empty() ? ros::package::getPath("kitchen_recognition") + "/models" : model_dir) + "/" + method;
+  }
+
+  /// ~reload: the model ~model_dir and ~method name (dynamic_reconfigure keeps them on the
+  /// parameter server before the next frame would see them).
+  bool onReload(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
+  {
+    std::string model_dir, method, dir;
+    const bool named = pnh_.getParam("model_dir", model_dir) && pnh_.getParam("method", method);
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      if (named)
+        wanted_model_path_ = modelPath(model_dir, method);  // the next configure() loads it no second time
+      dir = wanted_model_path_;
+    }
+    const ModelSwap swap = swapModel(dir);
+    response.success = swap.loaded;
+    response.message = swap.message;
+    return true;
   }
 
   void onFrame(const boost::shared_ptr<const Cloud>& cloud, const kitchen_msgs::ObjectArrayConstPtr& objects)
@@ -76,7 +155,11 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     Eigen::Vector3f up, viewpoint;
     geometry(header, up, viewpoint);
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(objects));
-    const std::string problems = label(cloud, up, viewpoint, output->objects);
+    std::string problems;
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      problems = label(cloud, up, viewpoint, output->objects);
+    }
     publisher_.publish(output);
     return problems;
   }
@@ -99,6 +182,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
       // clears the transforms itself when the clock goes back.
       NODELET_WARN("frame stamps went back %.1f s (input restarted?): object tracks cleared",
                    (last_stamp_ - stamp).toSec());
+      std::lock_guard<std::mutex> lock(model_mutex_);
       smoother_.reset();
     }
     last_stamp_ = stamp;
@@ -126,7 +210,8 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   }
 
   /// Fills label, shape and their confidences of each object (unknown for one that cannot be
-  /// recognised), smoothed over the frames; returns why objects were not recognised.
+  /// recognised), smoothed over the frames; returns why objects were not recognised. Called with
+  /// model_mutex_ held.
   std::string label(const Cloud& cloud, const Eigen::Vector3f& up, const Eigen::Vector3f& viewpoint,
                     std::vector<kitchen_msgs::Object>& objects)
   {
@@ -168,11 +253,19 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher publisher_;
-  ObjectRecognitionConfig config_;
-  std::string model_path_;
+  ros::ServiceServer reload_service_;
+  ObjectRecognitionConfig config_;  ///< frames and configure() only
+  ros::Time last_stamp_;
+
+  std::mutex load_mutex_;   ///< one model load at a time: the last one asked for wins
+  std::mutex model_mutex_;  ///< guards the fields below (frames, reloads, configure())
+  std::string wanted_model_path_;  ///< the model directory the parameters name
+  std::string model_path_;         ///< the model directory in use
+  float unknown_threshold_ = 0.3f;
   std::unique_ptr<Recogniser> recogniser_;
   TemporalSmoother smoother_;
-  ros::Time last_stamp_;
+  /// Declared last, destroyed first: the nodelet waits for a load that still runs.
+  std::future<void> background_load_;
 };
 
 }  // namespace kitchen_recognition
