@@ -20,4 +20,7 @@ if(CATKIN_ENABLE_TESTING)
   # One camera pipeline on a bag that loops: no recognition frame dropped at the loops, the
   # camera pose found on tf at the new run's stamps.
   add_rostest(test/camera_bag_loop.test)
+  # The whole system on the coffee bag while the recognisers take a new model and A2SN new
+  # graphs (~reload): neither /kitchen/objects nor /kitchen/action pauses.
+  add_rostest(test/reload_system.test)
 endif()

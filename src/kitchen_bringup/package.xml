@@ -26,8 +26,11 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <test_depend>dynamic_reconfigure</test_depend>
   <test_depend>kitchen_diagnostics</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-yaml</test_depend>
+  <test_depend>rospkg</test_depend>
+  <test_depend>std_srvs</test_depend>
 </package>

@@ -21,13 +21,20 @@
 #include <pcl_conversions/pcl_conversions.h>
 #include <pcl_ros/point_cloud.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
 #include <ros/package.h>
+#include <ros/spinner.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -40,8 +47,13 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
     publisher_ = advertise<kitchen_msgs::ObjectArray>("output");
-    // On the multi-threaded queue: a reload must not wait for frames, nor frames for a reload.
-    reload_service_ = getMTPrivateNodeHandle().advertiseService("reload", &ObjectRecognitionNodelet::onReload, this);
+    // A thread of its own: a reload must not wait for frames, nor hold one of the manager's
+    // worker threads, which serve every stage of the camera, while it loads.
+    ros::NodeHandle reload_nh(pnh_);
+    reload_nh.setCallbackQueue(&reload_queue_);
+    reload_service_ = reload_nh.advertiseService("reload", &ObjectRecognitionNodelet::onReload, this);
+    reload_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &reload_queue_);
+    reload_spinner_->start();
     // The cloud arrives as PCL's type: inside the camera's manager the calibration's cloud is
     // then passed by pointer, not serialized and converted again (7 MB a frame).
     pairedInputs(std::string("cloud"), std::string("objects"), &ObjectRecognitionNodelet::onFrame);
@@ -68,33 +80,46 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     }
     if (first)
     {
-      const ModelSwap swap = swapModel(dir);
+      const ModelSwap swap = swapModel(dir, std::chrono::steady_clock::now());
       if (!swap.loaded)
         throw ModelError(swap.message);
     }
     else if (changed)
     {
       // Waits for a load still running only when the directory changed again within one load.
-      background_load_ = std::async(std::launch::async, [this, dir] { swapModel(dir); });
+      background_load_ = std::async(std::launch::async,
+                                    [this, dir, asked = std::chrono::steady_clock::now()] { swapModel(dir, asked); });
     }
     config_ = config;
   }
 
   struct ModelSwap
   {
-    bool loaded;
+    bool loaded = false;
     std::string message;  ///< what was loaded, or why nothing was
   };
 
   /// Loads the model in `dir` and swaps it in between two frames; a model that does not load
-  /// leaves the one in use. Logs and returns the outcome in one line.
-  ModelSwap swapModel(const std::string& dir)
+  /// leaves the one in use. Logs and returns the outcome in one line. A load of `dir` that
+  /// started after `asked` (a reconfigure and a ~reload at once) read files as new: its outcome
+  /// is returned without loading again, which would take the frames' CPU a second time.
+  ModelSwap swapModel(const std::string& dir, std::chrono::steady_clock::time_point asked)
   {
     std::lock_guard<std::mutex> one_load_at_a_time(load_mutex_);
+    if (last_load_.dir == dir && last_load_.started >= asked)
+      return last_load_.swap;
+    const auto started = std::chrono::steady_clock::now();
+    last_load_ = Load{ dir, started, loadAndSwap(dir) };
+    return last_load_.swap;
+  }
+
+  /// swapModel()'s load, with load_mutex_ held.
+  ModelSwap loadAndSwap(const std::string& dir)
+  {
     std::unique_ptr<Recogniser> recogniser;
     try
     {
-      recogniser = std::make_unique<Recogniser>(Recogniser::load(dir));
+      recogniser = std::make_unique<Recogniser>(loadBesideFrames(dir));
     }
     catch (const std::exception& e)
     {
@@ -118,6 +143,17 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     return loaded;
   }
 
+  /// Recogniser::load(dir) in a thread of the lowest CPU priority: parsing a model takes a core
+  /// for ~0.5 s, which a busy machine would otherwise take from the camera's frames.
+  static Recogniser loadBesideFrames(const std::string& dir)
+  {
+    return std::async(std::launch::async, [dir] {
+             setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);  // Linux: this thread only
+             return Recogniser::load(dir);
+           })
+        .get();
+  }
+
   static std::string modelPath(const std::string& model_dir, const std::string& method)
   {
     return (model_dir.empty() ? ros::package::getPath("kitchen_recognition") + "/models" : model_dir) + "/" + method;
@@ -127,6 +163,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   /// parameter server before the next frame would see them).
   bool onReload(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
   {
+    const auto asked = std::chrono::steady_clock::now();
     std::string model_dir, method, dir;
     const bool named = pnh_.getParam("model_dir", model_dir) && pnh_.getParam("method", method);
     {
@@ -135,7 +172,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
         wanted_model_path_ = modelPath(model_dir, method);  // the next configure() loads it no second time
       dir = wanted_model_path_;
     }
-    const ModelSwap swap = swapModel(dir);
+    const ModelSwap swap = swapModel(dir, asked);
     response.success = swap.loaded;
     response.message = swap.message;
     return true;
@@ -253,11 +290,20 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher publisher_;
+  ros::CallbackQueue reload_queue_;
   ros::ServiceServer reload_service_;
+  std::unique_ptr<ros::AsyncSpinner> reload_spinner_;  ///< stopped before the service goes
   ObjectRecognitionConfig config_;  ///< frames and configure() only
   ros::Time last_stamp_;
 
-  std::mutex load_mutex_;   ///< one model load at a time: the last one asked for wins
+  std::mutex load_mutex_;  ///< one model load at a time: the last one asked for wins
+  struct Load
+  {
+    std::string dir;
+    std::chrono::steady_clock::time_point started;
+    ModelSwap swap;
+  };
+  Load last_load_;  ///< guarded by load_mutex_
   std::mutex model_mutex_;  ///< guards the fields below (frames, reloads, configure())
   std::string wanted_model_path_;  ///< the model directory the parameters name
   std::string model_path_;         ///< the model directory in use

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""rostest: in the running system (reload_system.test), the three recognisers take a second model
+directory (dynamic_reconfigure model_dir, then ~reload) and action_recognition takes graphs with a
+recorded tea action added (~reload); the objects keep their names with the new model, tea is scored
+on /kitchen/action with the new graphs, and neither topic pauses 1 s or more (wall time), nor loses a
+frame (stamps) across the reloads."""
+import os
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import rospkg
+import rospy
+import rostest
+from dynamic_reconfigure.client import Client
+from kitchen_msgs.msg import ActionState, ObjectArray
+from std_srvs.srv import Trigger
+
+CAMERAS = ('cam1', 'cam2', 'cam3')
+METHOD = 'improved_reject'  # kitchen.launch's recognition_method
+TEA = """sequence,action,object,event,start_s,end_s
+tea_1,tea,mug,present,0,30
+tea_1,tea,teabox,present,4,30
+tea_1,tea,teabox,moving,12,20
+tea_2,tea,mug,present,0,31
+tea_2,tea,teabox,present,5,31
+tea_2,tea,teabox,moving,13,21
+"""
+FRAME_PERIOD_S = 1.0  # of the committed bag's cameras
+
+
+class ReloadSystemTest(unittest.TestCase):
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.objects = []  # (wall time, stamp, names) of every /kitchen/objects
+        self.actions = []  # (wall time, stamp, actions) of every /kitchen/action
+        self.work = tempfile.mkdtemp(prefix='reload_system_')
+        rospy.Subscriber('/kitchen/objects', ObjectArray, self.on_objects)
+        rospy.Subscriber('/kitchen/action', ActionState, self.on_action)
+
+    def tearDown(self):
+        shutil.rmtree(self.work, ignore_errors=True)
+
+    def on_objects(self, msg):
+        with self.lock:
+            self.objects.append((time.monotonic(), msg.header.stamp.to_sec(), [o.label for o in msg.objects]))
+
+    def on_action(self, msg):
+        with self.lock:
+            self.actions.append((time.monotonic(), msg.header.stamp.to_sec(), tuple(msg.actions)))
+
+    def wait_for(self, what, condition, wall_s):
+        deadline = time.monotonic() + wall_s
+        while not condition():
+            self.assertLess(time.monotonic(), deadline, 'timed out waiting for %s' % what)
+            time.sleep(0.05)
+
+    def second_models(self):
+        """A lab's model directory: a copy of the shipped model the cameras run."""
+        shipped = os.path.join(rospkg.RosPack().get_path('kitchen_recognition'), 'models', METHOD)
+        shutil.copytree(shipped, os.path.join(self.work, 'models', METHOD))
+        return os.path.join(self.work, 'models')
+
+    def tea_graphs(self):
+        """The shipped master sequences plus a recorded tea action (a2sn build mixing them)."""
+        csv, out = os.path.join(self.work, 'tea.csv'), os.path.join(self.work, 'graphs')
+        with open(csv, 'w') as f:
+            f.write(TEA)
+        master = os.path.join(rospkg.RosPack().get_path('a2sn'), 'config', 'master_sequences.yaml')
+        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master,
+                        '--sequences', csv, '--out', out], check=True, stdout=subprocess.DEVNULL, timeout=60)
+        return out
+
+    def named_frames_since(self, count):
+        with self.lock:
+            return [names for _, _, names in self.objects[count:] if names and 'unknown' not in names[:1]]
+
+    def test_reloads_keep_the_system_running(self):
+        models, graphs = self.second_models(), self.tea_graphs()  # while the cameras calibrate
+        self.wait_for('named objects on /kitchen/objects', lambda: len(self.named_frames_since(0)) >= 2, 60.0)
+        self.wait_for('/kitchen/action', lambda: len(self.actions) >= 4, 10.0)
+        with self.lock:
+            start = len(self.objects), len(self.actions)
+
+        for camera in CAMERAS:
+            node = '/%s_object_recognition' % camera
+            Client(node, timeout=5.0).update_configuration({'model_dir': models})
+            answer = rospy.ServiceProxy(node + '/reload', Trigger)()
+            self.assertTrue(answer.success, answer.message)
+            self.assertIn('from %s' % os.path.join(models, METHOD), answer.message)
+        with self.lock:
+            after_models = len(self.objects)
+        rospy.set_param('/action_recognition/graphs_dir', graphs)
+        answer = rospy.ServiceProxy('/action_recognition/reload', Trigger)()
+        self.assertTrue(answer.success, answer.message)
+        self.assertIn('tea', answer.message)
+
+        self.wait_for('tea on /kitchen/action', lambda: 'tea' in self.actions[-1][2], 10.0)
+        self.wait_for('named objects after the reloads', lambda: len(self.named_frames_since(after_models)) >= 4, 20.0)
+        with self.lock:
+            objects, actions = self.objects[start[0] - 1:], self.actions[start[1] - 1:]
+            before = self.objects[max(0, start[0] - len(objects)):start[0]]  # as many, just before
+        if len(before) > 1:  # what the machine's load alone does to the frames, for the record
+            print('/kitchen/objects before the reloads: %d messages, longest pause %.2f s wall'
+                  % (len(before), max(b[0] - a[0] for a, b in zip(before, before[1:]))))
+        self.check_no_pause('/kitchen/objects', objects, 1.5 * FRAME_PERIOD_S)  # not one frame lost
+        self.check_no_pause('/kitchen/action', actions, 1.0)
+
+    def check_no_pause(self, topic, arrivals, max_stamp_step_s):
+        """No wall-time gap of 1 s or more, and no stamp step of max_stamp_step_s or more."""
+        walls, stamps = [a[0] for a in arrivals], [a[1] for a in arrivals]
+        wall_gap = max(b - a for a, b in zip(walls, walls[1:]))
+        stamp_gap = max(b - a for a, b in zip(stamps, stamps[1:]))
+        print('%s: %d messages over the reloads, longest pause %.2f s wall, %.2f s of stamps'
+              % (topic, len(walls), wall_gap, stamp_gap))
+        self.assertLess(wall_gap, 1.0, topic)
+        self.assertLess(stamp_gap, max_stamp_step_s, topic)
+
+
+if __name__ == '__main__':
+    rospy.init_node('reload_system_test')
+    rostest.rosrun('kitchen_bringup', 'reload_system', ReloadSystemTest)
