@@ -68,7 +68,7 @@ add_library(${PROJECT_NAME}_tools STATIC
 )
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${kitchen_perception_TOOLS_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
-foreach(tool bench_recognition evaluate_recognition train_recogniser)
+foreach(tool bench_recognition check_model evaluate_recognition train_recogniser)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
 endforeach()
@@ -82,7 +82,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS bench_recognition capture_object evaluate_recognition train_recogniser
+install(TARGETS bench_recognition capture_object check_model evaluate_recognition train_recogniser
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

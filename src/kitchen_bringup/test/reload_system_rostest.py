@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """rostest: in the running system (reload_system.test), the three recognisers take a second model
 directory (dynamic_reconfigure model_dir, then ~reload) and action_recognition takes graphs with a
-recorded tea action added (~reload); the objects keep their names with the new model, tea is scored
-on /kitchen/action with the new graphs, and neither topic pauses 1 s or more (wall time), nor loses a
-frame (stamps) across the reloads."""
+tea action added (the example breakfast kitchen's master sequences, ~reload). The objects are named
+by the new model, tea is scored on /kitchen/action by the new graphs, and neither topic pauses 1 s
+or more (wall time) nor loses a frame (stamps) across the reloads."""
 import os
 import shutil
 import subprocess
@@ -16,19 +16,12 @@ import rospkg
 import rospy
 import rostest
 from dynamic_reconfigure.client import Client
+from kitchen_diagnostics.testing import wait_until
 from kitchen_msgs.msg import ActionState, ObjectArray
 from std_srvs.srv import Trigger
 
 CAMERAS = ('cam1', 'cam2', 'cam3')
 METHOD = 'improved_reject'  # kitchen.launch's recognition_method
-TEA = """sequence,action,object,event,start_s,end_s
-tea_1,tea,mug,present,0,30
-tea_1,tea,teabox,present,4,30
-tea_1,tea,teabox,moving,12,20
-tea_2,tea,mug,present,0,31
-tea_2,tea,teabox,present,5,31
-tea_2,tea,teabox,moving,13,21
-"""
 FRAME_PERIOD_S = 1.0  # of the committed bag's cameras
 
 
@@ -53,10 +46,7 @@ class ReloadSystemTest(unittest.TestCase):
             self.actions.append((time.monotonic(), msg.header.stamp.to_sec(), tuple(msg.actions)))
 
     def wait_for(self, what, condition, wall_s):
-        deadline = time.monotonic() + wall_s
-        while not condition():
-            self.assertLess(time.monotonic(), deadline, 'timed out waiting for %s' % what)
-            time.sleep(0.05)
+        self.assertTrue(wait_until(condition, wall_s), 'timed out waiting for %s' % what)
 
     def second_models(self):
         """A lab's model directory: a copy of the shipped model the cameras run."""
@@ -65,18 +55,17 @@ class ReloadSystemTest(unittest.TestCase):
         return os.path.join(self.work, 'models')
 
     def tea_graphs(self):
-        """The shipped master sequences plus a recorded tea action (a2sn build mixing them)."""
-        csv, out = os.path.join(self.work, 'tea.csv'), os.path.join(self.work, 'graphs')
-        with open(csv, 'w') as f:
-            f.write(TEA)
-        master = os.path.join(rospkg.RosPack().get_path('a2sn'), 'config', 'master_sequences.yaml')
-        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master,
-                        '--sequences', csv, '--out', out], check=True, stdout=subprocess.DEVNULL, timeout=60)
+        """Coffee, cereals, cacao and tea: the example breakfast kitchen's master sequences."""
+        out = os.path.join(self.work, 'graphs')
+        master = os.path.join(rospkg.RosPack().get_path('kitchen_sim'), 'config', 'examples', 'breakfast_sequences.yaml')
+        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master, '--out', out],
+                       check=True, stdout=subprocess.DEVNULL, timeout=60)
         return out
 
     def named_frames_since(self, count):
+        """The /kitchen/objects since the count-th in which an object has a name."""
         with self.lock:
-            return [names for _, _, names in self.objects[count:] if names and 'unknown' not in names[:1]]
+            return [names for _, _, names in self.objects[count:] if any(n not in ('', 'unknown') for n in names)]
 
     def test_reloads_keep_the_system_running(self):
         models, graphs = self.second_models(), self.tea_graphs()  # while the cameras calibrate

@@ -102,6 +102,13 @@ def one_line_failure(result, *words):
         assert word in lines[0]
 
 
+def snapshot(path):
+    """Every file under `path` with its bytes and modification time."""
+    return {os.path.relpath(os.path.join(d, f), path): (open(os.path.join(d, f), "rb").read(),
+                                                        os.stat(os.path.join(d, f)).st_mtime_ns)
+            for d, _, files in os.walk(path) for f in files}
+
+
 def test_a_capture_with_no_object_fails_and_writes_nothing(bags, tmp_path):
     result = run(CAPTURE, "--name", "kettle", "--bag", bags / "empty.bag", "--out", tmp_path / "kettle")
     one_line_failure(result, "too few views of kettle", "1 camera frames: 0 views", "1 without a segment")
@@ -131,9 +138,18 @@ def test_a_base_model_missing_a_file_fails_and_the_output_stays(captures, tmp_pa
     base, out = tmp_path / "base", tmp_path / "out"
     assert run(TRAIN, "--captures", captures / "mug", captures / "cereals", "--out", base).returncode == 0
     shutil.copytree(base, out)
-    before = sorted(os.listdir(out))
+    before = snapshot(out)
     target = base / broken
     shutil.rmtree(target) if broken == "training" else os.remove(target)
     result = run(TRAIN, "--captures", captures / "nesquik", "--base", base, "--out", out)
     one_line_failure(result, broken)
-    assert sorted(os.listdir(out)) == before and sorted(labels_of(out)) == ["cereals", "mug"]
+    assert snapshot(out) == before
+
+
+def test_teach_object_on_a_capture_with_no_object_leaves_the_model_as_it_was(bags, captures, tmp_path):
+    models = tmp_path / "models"
+    assert run(TRAIN, "--captures", captures / "mug", captures / "cereals", "--out", models).returncode == 0
+    before = snapshot(models)
+    result = run(TEACH, "--name", "kettle", "--bag", bags / "empty.bag", "--base", models, "--models", models)
+    one_line_failure(result, "too few views of kettle")
+    assert snapshot(models) == before
