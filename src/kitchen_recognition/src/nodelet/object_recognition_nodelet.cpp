@@ -290,9 +290,6 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher publisher_;
-  ros::CallbackQueue reload_queue_;
-  ros::ServiceServer reload_service_;
-  std::unique_ptr<ros::AsyncSpinner> reload_spinner_;  ///< stopped before the service goes
   ObjectRecognitionConfig config_;  ///< frames and configure() only
   ros::Time last_stamp_;
 
@@ -310,7 +307,12 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   float unknown_threshold_ = 0.3f;
   std::unique_ptr<Recogniser> recogniser_;
   TemporalSmoother smoother_;
-  /// Declared last, destroyed first: the nodelet waits for a load that still runs.
+
+  // Declared last, destroyed first: a reload or a load that still runs finishes while the
+  // fields above it uses are there.
+  ros::CallbackQueue reload_queue_;
+  ros::ServiceServer reload_service_;
+  std::unique_ptr<ros::AsyncSpinner> reload_spinner_;  ///< stopped before the service goes
   std::future<void> background_load_;
 };
 
