@@ -1,12 +1,13 @@
 <launch>
   <!-- The perception stages of one camera in its own nodelet manager (zero-copy between
        the stages): /CAMERA/sd/points in, /CAMERA/object_segmentation/objects out. -->
-  <arg name="camera" default="cam1" doc="camera namespace: reads /CAMERA/sd/points (frame CAMERA_rgb_optical_frame)"/>
+  <arg name="camera" default="cam1" doc="camera namespace: reads /CAMERA/sd/points (frame CAMERA_rgb_optical_frame, organized or not) and /CAMERA/sd/camera_info (for an unorganized cloud)"/>
   <arg name="params" default="$(find kitchen_perception)/config/default.yaml" doc="stage parameters, one map per nodelet"/>
   <arg name="ground_truth" default="" doc="PCD of the empty scene in the world frame (capture_ground_truth); empty keeps the tf calibration"/>
   <arg name="world_frame" default="world" doc="frame of the outputs, z up"/>
   <arg name="manager" default="$(arg camera)_manager" doc="nodelet manager name (global)"/>
   <arg name="start_manager" default="true" doc="false to load into a manager started elsewhere"/>
+  <arg name="worker_threads" default="8" doc="threads of the manager: at least one per stage loaded into it"/>
   <arg name="respawn" default="true" doc="restart a manager that dies; its nodelets' loaders see the broken bond, exit and load them again"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
@@ -15,6 +16,10 @@
          after the first frees and then serves them from the heap, which keeps the peak of the
          clouds ever in flight at once as resident memory. -->
     <env name="MALLOC_MMAP_THRESHOLD_" value="1048576"/>
+    <!-- A thread per stage (nodelet's default is one per core): a slow stage, such as the ICP
+         of the first frames, then never holds back the image decoding of a bag, whose lag
+         made depth_image_proc's exact pairing drop the first frames after a jump of the stamps. -->
+    <param name="num_worker_threads" value="$(arg worker_threads)"/>
   </node>
 
   <group ns="$(arg camera)">
@@ -40,6 +45,7 @@
     <node pkg="nodelet" type="nodelet" name="object_segmentation" args="load kitchen_perception/ObjectSegmentation /$(arg manager)" respawn="$(arg respawn)">
       <remap from="~input" to="calibration/cut"/>
       <remap from="~surfaces" to="surface_segmentation/surfaces"/>
+      <remap from="~camera_info" to="sd/camera_info"/>
       <param name="camera" value="$(arg camera)"/>
       <param name="camera_frame" value="$(arg camera)_rgb_optical_frame_registered"/>
     </node>

@@ -1,6 +1,7 @@
 // ObjectSegmentation and Object: objects on the surfaces (thesis §10.5, Fig 10.10).
 #pragma once
 
+#include "kitchen_perception/grid_projection.h"
 #include "kitchen_perception/surface_segmentation.h"
 #include "kitchen_perception/types.h"
 
@@ -20,6 +21,7 @@ struct ObjectSegmentationParams
   bool split_concave = true;     ///< split at concave edges (false: plain connected components)
   double concavity_scale = 0.01;      ///< m, half the chord over which concavity is measured
   double concavity_threshold = 0.004; ///< m (up to 1 m range, then growing with it), a point this far behind the chord lies on a concave edge
+  double colour_edge = 0.06;          ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
   bool merge_parts = true;            ///< merge segments that are parts of one object
   double part_height_tolerance = 0.02;  ///< m, parts of one object reach the same height within this
   double part_max_seen_surface = 0.05;  ///< separated parts: fraction of the surface under their union that may be seen
@@ -39,6 +41,7 @@ struct ObjectSegmentationParams
     v("split_concave", split_concave);
     v("concavity_scale", concavity_scale);
     v("concavity_threshold", concavity_threshold);
+    v("colour_edge", colour_edge);
     v("merge_parts", merge_parts);
     v("part_height_tolerance", part_height_tolerance);
     v("part_max_seen_surface", part_max_seen_surface);
@@ -46,6 +49,10 @@ struct ObjectSegmentationParams
     v("part_max_rim_radius", part_max_rim_radius);
   }
 };
+
+/// Pixels per radian of the Kinect v2's 512x424 depth image, the camera the
+/// segmentation's point counts are set for.
+constexpr float kReferenceFocalLength = 365.f;
 
 /// One object: its box (z along the surface normal), the centroid of its
 /// points and their indices into the segmented cloud (row * width + column
@@ -70,7 +77,10 @@ struct Object
 ///     convex edges; touching and stacked objects meet at concave ones;
 ///  4. connected components of the non-edge candidates (neighbours closer than
 ///     the range-dependent `distance_tol`), then the edge pixels join the
-///     nearest component;
+///     nearest component. With `colour_edge`, colour seams cut too where the
+///     surface bends in slightly (touching objects of different colours), and
+///     the pieces of one component are joined again where the lower stands
+///     over the upper's footprint (the bands and lid of one object);
 ///  5. parts of one object are merged (`merge_parts`): the inside and outside
 ///     of a round container, cut apart by its rim or by missing returns (their
 ///     top edges lie on one circle; pieces of half `min_points` count), and the
@@ -99,13 +109,23 @@ public:
                               const Eigen::Vector3f& viewpoint) const;
 
   /// `sensor_pose` is the camera's optical frame in the cloud's frame. An
-  /// unorganized cloud is first laid out on the pixel grid of a camera
-  /// (GridProjection): the sensor's when the points lie in front of it
-  /// (seenFrom), else one at its position looking at the points' centroid,
-  /// the image's up along the first surface's normal. The indices still
-  /// refer to the input's points.
+  /// unorganized cloud is segmented on the grid of its projectionCamera: the
+  /// sensor's pose when the points lie in front of it (seenFrom), else one at
+  /// its position looking at the points' centroid, the image's up along the
+  /// first surface's normal; the intrinsics fitted (fitPinhole).
   std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const Eigen::Isometry3f& sensor_pose) const;
+
+  /// An unorganized cloud laid out on `camera`'s pixel grid (GridProjection)
+  /// and segmented there; the indices still refer to the input's points.
+  /// `min_points` is set for a Kinect v2 image (kReferenceFocalLength^2 points
+  /// per steradian): a sparser cloud has fewer points on an object, so the
+  /// bound shrinks with its points per steradian as the camera sees them
+  /// (fx fy over the fraction of the points the grid holds), else a sparse
+  /// cloud's objects would fall below it. An organized cloud is segmented as
+  /// it is, seen from the camera's position (its parameters are its site's).
+  std::vector<Object> segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                              const PinholeCamera& camera) const;
 
 private:
   std::vector<Object> segmentOrganized(const Cloud& cloud, const std::vector<Surface>& surfaces,

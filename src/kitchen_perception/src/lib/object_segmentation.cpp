@@ -134,7 +134,7 @@ float estimateFocalLength(const Cloud& cloud, const Eigen::Vector3f& viewpoint)
 }
 
 PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, float focal,
-                           const ObjectSegmentationParams& params)
+                           const ObjectSegmentationParams& params, PixelMask* slight_creases)
 {
   // For a plane, inverse range is (nearly) affine in the pixel coordinates, so
   // the second difference of 1/r over a chord measures how far the middle
@@ -150,6 +150,9 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
   const float* inverse_range = candidates.inverse_range.data();
   PixelMask edge_mask(cloud.size(), 0);
   std::uint8_t* edge = edge_mask.data();
+  if (slight_creases)
+    slight_creases->assign(cloud.size(), 0);
+  std::uint8_t* slight = slight_creases ? slight_creases->data() : nullptr;
   const int du[4] = { 1, 0, 1, 1 }, dv[4] = { 0, 1, 1, -1 };
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u)
@@ -174,6 +177,8 @@ PixelMask findConcaveEdges(const Cloud& cloud, const Candidates& candidates, flo
           continue;
         const float behind = (0.5f * (inverse_range[a] + inverse_range[b]) - inverse_range[i]) * r * r;
         edge[i] = behind > threshold;
+        if (slight)
+          slight[i] |= behind > kSlightConcavity * threshold;
       }
     }
   return edge_mask;
@@ -256,15 +261,28 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
 std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                                                 const Eigen::Isometry3f& sensor_pose) const
 {
-  const Eigen::Vector3f viewpoint = sensor_pose.translation();
+  if (cloud.height > 1 || cloud.empty())
+    return segmentOrganized(cloud, surfaces, sensor_pose.translation());
+  requireUsable(cloud, "ObjectSegmentation", 1);
+  const Eigen::Vector3f up = surfaces.empty() ? Eigen::Vector3f::UnitZ() : surfaces.front().normal();
+  return segment(cloud, surfaces, projectionCamera(cloud, sensor_pose, up));
+}
+
+std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                                const PinholeCamera& camera) const
+{
+  const Eigen::Vector3f viewpoint = camera.pose.translation();
   if (cloud.height > 1 || cloud.empty())
     return segmentOrganized(cloud, surfaces, viewpoint);
   requireUsable(cloud, "ObjectSegmentation", 1);
-  const Eigen::Vector3f up = surfaces.empty() ? Eigen::Vector3f::UnitZ() : surfaces.front().normal();
-  const GridProjection projection(cloud, fitPinhole(cloud, projectionPose(cloud, sensor_pose, up)));
+  const GridProjection projection(cloud, camera);
+  // Points per steradian: fx fy pixels, each holding a point and hiding others.
+  const double density = static_cast<double>(camera.fx) * camera.fy / projection.heldFraction();
+  const double resolution = std::min(1.0, density / (kReferenceFocalLength * kReferenceFocalLength));
+  const int min_points = std::max(1, static_cast<int>(std::ceil(params_.min_points * resolution)));
   // min_points counts input points: a grid holding fewer has as many fewer pixels.
   ObjectSegmentationParams on_grid = params_;
-  on_grid.min_points = static_cast<int>(std::ceil(params_.min_points * projection.heldFraction()));
+  on_grid.min_points = static_cast<int>(std::ceil(min_points * projection.heldFraction()));
   std::vector<Object> objects = ObjectSegmentation(on_grid).segmentOrganized(projection.grid(), surfaces, viewpoint);
   std::vector<std::vector<int>> pixels;
   for (Object& object : objects)
@@ -272,7 +290,7 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   std::vector<std::vector<int>> indices = projection.toInput(pixels, static_cast<float>(params_.distance_tol));
   std::vector<Object> kept;
   for (std::size_t k = 0; k < objects.size(); ++k)
-    if (static_cast<int>(indices[k].size()) >= params_.min_points)
+    if (static_cast<int>(indices[k].size()) >= min_points)
     {
       objects[k].indices = std::move(indices[k]);
       kept.push_back(std::move(objects[k]));
@@ -290,12 +308,19 @@ std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, con
   const steps::SurfaceOfPixel surface_of = steps::assignSurfaces(cloud, surfaces, params_);
   const steps::Candidates candidates = steps::removeOutliers(cloud, surface_of.stands_on, viewpoint, params_);
   const float focal = steps::estimateFocalLength(cloud, viewpoint);
-  const steps::PixelMask edge = params_.split_concave ? steps::findConcaveEdges(cloud, candidates, focal, params_) :
-                                                        steps::PixelMask(cloud.size(), 0);
+  const bool colour = params_.colour_edge > 0;
+  steps::PixelMask creases;  // slight ones, where colour seams cut
+  steps::PixelMask edge = params_.split_concave || colour ?
+                              steps::findConcaveEdges(cloud, candidates, focal, params_, colour ? &creases : nullptr) :
+                              steps::PixelMask(cloud.size(), 0);
+  if (!params_.split_concave)
+    edge.assign(edge.size(), 0);
   const steps::PixelLinks linked(cloud, candidates, params_.distance_tol);
   std::vector<int> component = steps::connectComponents(width, height, candidates.keep, edge, linked);
   steps::attachEdgePixels(width, height, edge, linked, component);
-  steps::Segments segments = steps::numberSegments(component);
+  steps::Segments segments =
+      colour ? steps::splitAtColourSeams(params_, cloud, surfaces, surface_of, candidates, linked, edge, creases, component) :
+               steps::numberSegments(component);
   if (params_.merge_parts)
     steps::mergeParts(params_, cloud, surfaces, viewpoint, surface_of, linked, segments);
 
