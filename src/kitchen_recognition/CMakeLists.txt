@@ -21,6 +21,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   roslib
   sensor_msgs
+  std_srvs
   tf2
   tf2_eigen
   tf2_msgs
@@ -35,7 +36,7 @@ generate_dynamic_reconfigure_options(cfg/ObjectRecognition.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics kitchen_msgs nodelet roscpp sensor_msgs
+  CATKIN_DEPENDS dynamic_reconfigure kitchen_diagnostics kitchen_msgs nodelet roscpp sensor_msgs std_srvs
   DEPENDS EIGEN3 OpenCV PCL
 )
 
@@ -67,7 +68,7 @@ add_library(${PROJECT_NAME}_tools STATIC
 )
 target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME} ${kitchen_perception_TOOLS_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_tools ${catkin_EXPORTED_TARGETS})
-foreach(tool bench_recognition evaluate_recognition train_recogniser)
+foreach(tool bench_recognition check_model evaluate_recognition train_recogniser)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_tools ${PROJECT_NAME})
 endforeach()
@@ -81,7 +82,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS bench_recognition capture_object evaluate_recognition train_recogniser
+install(TARGETS bench_recognition capture_object check_model evaluate_recognition train_recogniser
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -111,4 +112,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/object_recognition.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
   add_rostest(test/bad_input.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
   add_rostest(test/lazy_subscription.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
+  add_rostest(test/reload.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()

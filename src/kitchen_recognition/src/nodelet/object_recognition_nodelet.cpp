@@ -7,6 +7,10 @@
 // be recognised (an empty cloud, no transform, a repeated stamp) are dropped,
 // objects that cannot (indices outside the cloud, too few finite points) are marked unknown;
 // both are reported in /diagnostics ("<nodelet>: input").
+//
+// A new model (model_dir or method changed, or ~reload after a lab re-trained into the same
+// directory) is loaded off the frame path and swapped in between two frames; one that does not
+// load leaves the model in use and says why.
 #include "kitchen_recognition/recogniser.h"
 #include "kitchen_recognition/temporal_smoothing.h"
 
@@ -19,13 +23,23 @@
 #include <pcl_conversions/pcl_conversions.h>
 #include <pcl_ros/point_cloud.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <ros/callback_queue.h>
 #include <ros/package.h>
+#include <ros/spinner.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <future>
 #include <memory>
+#include <mutex>
 
 namespace kitchen_recognition
 {
@@ -36,33 +50,135 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
     camera_model_.subscribe(pnh_, "camera_info");
     publisher_ = advertise<kitchen_msgs::ObjectArray>("output");
+    // A thread of its own: a reload must not wait for frames, nor hold one of the manager's
+    // worker threads, which serve every stage of the camera, while it loads.
+    ros::NodeHandle reload_nh(pnh_);
+    reload_nh.setCallbackQueue(&reload_queue_);
+    reload_service_ = reload_nh.advertiseService("reload", &ObjectRecognitionNodelet::onReload, this);
+    reload_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &reload_queue_);
+    reload_spinner_->start();
     // The cloud arrives as PCL's type: inside the camera's manager the calibration's cloud is
     // then passed by pointer, not serialized and converted again (7 MB a frame).
     pairedInputs(std::string("cloud"), std::string("objects"), &ObjectRecognitionNodelet::onFrame);
   }
 
-  /// Loads the model when its directory changed: a ModelError stops the stage at start and
-  /// keeps the previous model (and parameters) later.
+  /// The first model is loaded here (a ModelError stops the stage); a later change of the
+  /// model's directory loads it in the background while the frames keep the model in use.
   void configure(const ObjectRecognitionConfig& config) override
   {
-    const std::string dir =
-        (config.model_dir.empty() ? ros::package::getPath("kitchen_recognition") + "/models" : config.model_dir) +
-        "/" + config.method;
-    if (dir != model_path_)
+    const std::string dir = modelPath(config.model_dir, config.method);
+    bool first, changed;
     {
-      auto recogniser = std::make_unique<Recogniser>(Recogniser::load(dir));
-      NODELET_INFO("loaded the %s recogniser from %s (%zu classes)", recogniser->method().c_str(), dir.c_str(),
-                   recogniser->labels().size());
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      first = !recogniser_;
+      changed = dir != wanted_model_path_;
+      wanted_model_path_ = dir;
+      unknown_threshold_ = float(config.unknown_threshold);
+      if (!first)
+        recogniser_->setUnknownThreshold(unknown_threshold_);
+      TemporalSmoothingParams smoothing;
+      smoothing.weight = float(config.smoothing_weight);
+      smoothing.max_distance = float(config.track_distance);
+      smoother_.setParams(smoothing);
+    }
+    if (first)
+    {
+      const ModelSwap swap = swapModel(dir, std::chrono::steady_clock::now());
+      if (!swap.loaded)
+        throw ModelError(swap.message);
+    }
+    else if (changed)
+    {
+      // Waits for a load still running only when the directory changed again within one load.
+      background_load_ = std::async(std::launch::async,
+                                    [this, dir, asked = std::chrono::steady_clock::now()] { swapModel(dir, asked); });
+    }
+    config_ = config;
+  }
+
+  struct ModelSwap
+  {
+    bool loaded = false;
+    std::string message;  ///< what was loaded, or why nothing was
+  };
+
+  /// Loads the model in `dir` and swaps it in between two frames; a model that does not load
+  /// leaves the one in use. Logs and returns the outcome in one line. A load of `dir` that
+  /// started after `asked` (a reconfigure and a ~reload at once) read files as new: its outcome
+  /// is returned without loading again, which would take the frames' CPU a second time.
+  ModelSwap swapModel(const std::string& dir, std::chrono::steady_clock::time_point asked)
+  {
+    std::lock_guard<std::mutex> one_load_at_a_time(load_mutex_);
+    if (last_load_.dir == dir && last_load_.started >= asked)
+      return last_load_.swap;
+    const auto started = std::chrono::steady_clock::now();
+    last_load_ = Load{ dir, started, loadAndSwap(dir) };
+    return last_load_.swap;
+  }
+
+  /// swapModel()'s load, with load_mutex_ held.
+  ModelSwap loadAndSwap(const std::string& dir)
+  {
+    std::unique_ptr<Recogniser> recogniser;
+    try
+    {
+      recogniser = std::make_unique<Recogniser>(loadBesideFrames(dir));
+    }
+    catch (const std::exception& e)
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      const ModelSwap kept{ false, "the model in " + dir + " did not load" +
+                                       (recogniser_ ? ", the one from " + model_path_ + " is kept" : "") + ": " +
+                                       e.what() };
+      NODELET_ERROR("%s", kept.message.c_str());
+      return kept;
+    }
+    const ModelSwap loaded{ true, "loaded the " + recogniser->method() + " recogniser from " + dir + " (" +
+                                      std::to_string(recogniser->labels().size()) + " classes)" };
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      recogniser->setUnknownThreshold(unknown_threshold_);
       recogniser_ = std::move(recogniser);
       model_path_ = dir;
-      smoother_.reset();
+      smoother_.reset();  // the tracks hold the old model's class probabilities
     }
-    recogniser_->setUnknownThreshold(float(config.unknown_threshold));
-    TemporalSmoothingParams smoothing;
-    smoothing.weight = float(config.smoothing_weight);
-    smoothing.max_distance = float(config.track_distance);
-    smoother_.setParams(smoothing);
-    config_ = config;
+    NODELET_INFO("%s", loaded.message.c_str());
+    return loaded;
+  }
+
+  /// Recogniser::load(dir) in a thread of the lowest CPU priority: parsing a model takes a core
+  /// for ~0.5 s, which a busy machine would otherwise take from the camera's frames.
+  static Recogniser loadBesideFrames(const std::string& dir)
+  {
+    return std::async(std::launch::async, [dir] {
+             setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);  // Linux: this thread only
+             return Recogniser::load(dir);
+           })
+        .get();
+  }
+
+  static std::string modelPath(const std::string& model_dir, const std::string& method)
+  {
+    return (model_dir.empty() ? ros::package::getPath("kitchen_recognition") + "/models" : model_dir) + "/" + method;
+  }
+
+  /// ~reload: the model ~model_dir and ~method name (dynamic_reconfigure keeps them on the
+  /// parameter server before the next frame would see them).
+  bool onReload(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
+  {
+    const auto asked = std::chrono::steady_clock::now();
+    std::string model_dir, method, dir;
+    const bool named = pnh_.getParam("model_dir", model_dir) && pnh_.getParam("method", method);
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      if (named)
+        wanted_model_path_ = modelPath(model_dir, method);  // the next configure() loads it no second time
+      dir = wanted_model_path_;
+    }
+    const ModelSwap swap = swapModel(dir, asked);
+    response.success = swap.loaded;
+    response.message = swap.message;
+    return true;
   }
 
   void onFrame(const boost::shared_ptr<const Cloud>& cloud, const kitchen_msgs::ObjectArrayConstPtr& objects)
@@ -84,7 +200,11 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
     const PixelGrid grid =
         cloud.height > 1 ? PixelGrid(cloud) : PixelGrid(cloud, camera_model_.camera(cloud, camera_pose, up));
     kitchen_msgs::ObjectArray::Ptr output(new kitchen_msgs::ObjectArray(objects));
-    const std::string problems = label(grid, up, camera_pose.translation(), output->objects);
+    std::string problems;
+    {
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      problems = label(grid, up, camera_pose.translation(), output->objects);
+    }
     publisher_.publish(output);
     return problems;
   }
@@ -104,6 +224,7 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
       // clears the transforms itself when the clock goes back.
       NODELET_WARN("frame stamps went back %.1f s (input restarted?): object tracks cleared",
                    (last_stamp_ - stamp).toSec());
+      std::lock_guard<std::mutex> lock(model_mutex_);
       smoother_.reset();
     }
     last_stamp_ = stamp;
@@ -131,7 +252,8 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   }
 
   /// Fills label, shape and their confidences of each object (unknown for one that cannot be
-  /// recognised), smoothed over the frames; returns why objects were not recognised.
+  /// recognised), smoothed over the frames; returns why objects were not recognised. Called with
+  /// model_mutex_ held.
   std::string label(const kitchen_perception::PixelGrid& grid, const Eigen::Vector3f& up,
                     const Eigen::Vector3f& viewpoint, std::vector<kitchen_msgs::Object>& objects)
   {
@@ -173,12 +295,31 @@ class ObjectRecognitionNodelet : public kitchen_diagnostics::StageNodelet<Object
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher publisher_;
-  ObjectRecognitionConfig config_;
-  std::string model_path_;
+  ObjectRecognitionConfig config_;  ///< frames and configure() only
+  ros::Time last_stamp_;
+  kitchen_perception::CameraModel camera_model_;
+
+  std::mutex load_mutex_;  ///< one model load at a time: the last one asked for wins
+  struct Load
+  {
+    std::string dir;
+    std::chrono::steady_clock::time_point started;
+    ModelSwap swap;
+  };
+  Load last_load_;  ///< guarded by load_mutex_
+  std::mutex model_mutex_;  ///< guards the fields below (frames, reloads, configure())
+  std::string wanted_model_path_;  ///< the model directory the parameters name
+  std::string model_path_;         ///< the model directory in use
+  float unknown_threshold_ = 0.3f;
   std::unique_ptr<Recogniser> recogniser_;
   TemporalSmoother smoother_;
-  kitchen_perception::CameraModel camera_model_;
-  ros::Time last_stamp_;
+
+  // Declared last, destroyed first: a reload or a load that still runs finishes while the
+  // fields above it uses are there.
+  ros::CallbackQueue reload_queue_;
+  ros::ServiceServer reload_service_;
+  std::unique_ptr<ros::AsyncSpinner> reload_spinner_;  ///< stopped before the service goes
+  std::future<void> background_load_;
 };
 
 }  // namespace kitchen_recognition
