@@ -8,3 +8,4 @@ plane_segmentation:
 object_segmentation:
   surface_border: 0.012
   min_points: 60      # objects are 10-45 px wide at 2 m
+  colour_edge: 0.06   # the seams of touching objects (off in the sensor-frame defaults: 11 ms of a 640x480 frame)
