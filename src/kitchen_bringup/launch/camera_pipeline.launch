@@ -8,6 +8,7 @@
   <arg name="perception_params" default="$(find kitchen_perception)/config/default.yaml" doc="stage parameters of this site"/>
   <arg name="ground_truth" default="$(eval '' if source == 'kinect2' else find('kitchen_bringup') + '/config/ground_truth/' + camera + '.pcd')"
        doc="world-frame reference cloud for the ICP refinement of the camera pose; empty keeps the tf calibration"/>
+  <arg name="worker_threads" default="0" doc="threads of the camera's nodelet manager; 0: one per core (camera.launch)"/>
   <arg name="recognition_method" default="improved_reject" doc="improved_reject (hands and arms: unknown) | improved | thesis"/>
   <arg name="recognition_model_dir" default="" doc="directory of model directories (one per method); empty: kitchen_recognition's"/>
 
@@ -39,6 +40,7 @@
     <arg name="camera" value="$(arg camera)"/>
     <arg name="params" value="$(arg perception_params)"/>
     <arg name="ground_truth" value="$(arg ground_truth)"/>
+    <arg name="worker_threads" value="$(arg worker_threads)"/>
   </include>
 
   <include if="$(eval source == 'bag')" file="$(find kitchen_rgbd)/launch/decode_camera.launch">

@@ -7,7 +7,7 @@
   <arg name="world_frame" default="world" doc="frame of the outputs, z up"/>
   <arg name="manager" default="$(arg camera)_manager" doc="nodelet manager name (global)"/>
   <arg name="start_manager" default="true" doc="false to load into a manager started elsewhere"/>
-  <arg name="worker_threads" default="8" doc="threads of the manager: at least one per stage loaded into it"/>
+  <arg name="worker_threads" default="0" doc="threads of the manager; 0: nodelet's default, one per core"/>
   <arg name="respawn" default="true" doc="restart a manager that dies; its nodelets' loaders see the broken bond, exit and load them again"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
@@ -16,10 +16,11 @@
          after the first frees and then serves them from the heap, which keeps the peak of the
          clouds ever in flight at once as resident memory. -->
     <env name="MALLOC_MMAP_THRESHOLD_" value="1048576"/>
-    <!-- A thread per stage (nodelet's default is one per core): a slow stage, such as the ICP
-         of the first frames, then never holds back the image decoding of a bag, whose lag
-         made depth_image_proc's exact pairing drop the first frames after a jump of the stamps. -->
-    <param name="num_worker_threads" value="$(arg worker_threads)"/>
+    <!-- A camera alone on its host may take a thread per stage (8 with a bag's decoding): a slow
+         stage, such as the ICP of the first frames, then never holds back the image decoding,
+         whose lag makes depth_image_proc's exact pairing drop the first frames after a jump of
+         the stamps (a looping bag). Three cameras sharing two cores lose frames with 8 each. -->
+    <param if="$(eval worker_threads > 0)" name="num_worker_threads" value="$(arg worker_threads)"/>
   </node>
 
   <group ns="$(arg camera)">

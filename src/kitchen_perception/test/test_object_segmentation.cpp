@@ -88,6 +88,9 @@ TEST_F(ObjectSegmentationTest, SeparatesTwoTouchingBoxes)
   EXPECT_NEAR(objectFor(1)->box.dimensions.z(), 0.12, 0.01);
 }
 
+/// The colour seams are off by default (their time); the kitchen's config/default.yaml turns them on.
+constexpr double kKitchenColourEdge = 0.06;
+
 // Flush, the lower one nearer the camera: from the kitchen's 2.4 m the crease
 // where its top meets the other's side is too shallow for a concave edge, but
 // their colours differ at it. (Seen from the other side, behind coplanar side
@@ -96,6 +99,7 @@ TEST_F(ObjectSegmentationTest, SeparatesTouchingBoxesOfTwoColoursFarAway)
 {
   camera_ = SyntheticCamera::lookingAt(Eigen::Vector3f(-1.2f, -1.2f, top_ + 1.8f), Eigen::Vector3f(0.f, 0.f, top_));
   params_.object.min_points = 60;
+  params_.object.colour_edge = kKitchenColourEdge;
   scene_.boxes = { { { 0.f, 0.f, top_ + 0.08f }, { 0.1f, 0.1f, 0.16f }, 0.f, 200, 40, 40 },
                    { { 0.f, -0.1f, top_ + 0.06f }, { 0.1f, 0.1f, 0.12f }, 0.f, 40, 160, 200 } };
   ASSERT_EQ(segment().size(), 2u);
@@ -109,6 +113,7 @@ TEST_F(ObjectSegmentationTest, KeepsABoxWithALabelBandWhole)
 {
   camera_ = SyntheticCamera::lookingAt(Eigen::Vector3f(-1.2f, -1.2f, top_ + 1.8f), Eigen::Vector3f(0.f, 0.f, top_));
   params_.object.min_points = 60;
+  params_.object.colour_edge = kKitchenColourEdge;  // the seam's cut must not split the bands
   scene_.boxes = { { { 0.f, 0.f, top_ + 0.04f }, { 0.1f, 0.1f, 0.08f }, 0.3f, 40, 160, 200 },
                    { { 0.f, 0.f, top_ + 0.12f }, { 0.1f, 0.1f, 0.08f }, 0.3f, 200, 40, 40 } };
   ASSERT_EQ(segment().size(), 1u);
