@@ -5,13 +5,12 @@ import os
 import shutil
 import subprocess
 import tempfile
-import threading
-import time
 import unittest
 
 import rospkg
 import rospy
 import rostest
+from kitchen_diagnostics.testing import Arrivals, longest_pauses, wait_until
 from kitchen_msgs.msg import ActionState, EventArray
 from std_srvs.srv import Trigger
 
@@ -28,29 +27,16 @@ tea_2,tea,teabox,moving,13,21
 
 class ReloadTest(unittest.TestCase):
     def setUp(self):
-        self.lock = threading.Lock()
-        self.arrivals = []  # (wall time, stamp, actions) of every ActionState
-        self.present = []  # the objects present in every EventArray
+        self.arrivals = Arrivals('/kitchen/action', ActionState, lambda msg: tuple(msg.actions))
+        self.present = Arrivals('/kitchen/events', EventArray,
+                                lambda msg: {name for name in msg.names if name.endswith(' present')})
         self.work = tempfile.mkdtemp(prefix='a2sn_reload_')
-        rospy.Subscriber('/kitchen/action', ActionState, self.on_action)
-        rospy.Subscriber('/kitchen/events', EventArray, self.on_events)
 
     def tearDown(self):
         shutil.rmtree(self.work, ignore_errors=True)
 
-    def on_action(self, msg):
-        with self.lock:
-            self.arrivals.append((time.monotonic(), msg.header.stamp.to_sec(), tuple(msg.actions)))
-
-    def on_events(self, msg):
-        with self.lock:
-            self.present.append({name for name in msg.names if name.endswith(' present')})
-
     def wait_for(self, what, condition, wall_s):
-        deadline = time.monotonic() + wall_s
-        while not condition():
-            self.assertLess(time.monotonic(), deadline, 'timed out waiting for %s' % what)
-            time.sleep(0.05)
+        self.assertTrue(wait_until(condition, wall_s), 'timed out waiting for %s' % what)
 
     def built_graphs(self):
         """Graphs of the shipped master sequences plus a recorded tea action (a2sn build mixing them)."""
@@ -79,29 +65,26 @@ class ReloadTest(unittest.TestCase):
         self.assertIn('no graph YAML files', refused.message)
         count = len(self.arrivals)
         self.wait_for('actions after the refused reload', lambda: len(self.arrivals) >= count + 4, 10.0)
-        with self.lock:
-            self.assertEqual(self.arrivals[-1][2], ('cacao', 'cereals', 'coffee'))  # the old graphs run on
+        self.assertEqual(self.arrivals.last_value(), ('cacao', 'cereals', 'coffee'))  # the old graphs run on
 
-        self.wait_for('an object present', lambda: self.present and self.present[-1], 60.0)
-        with self.lock:
-            before = len(self.present)
+        self.wait_for('an object present', lambda: self.present.last_value(), 60.0)
+        before = len(self.present)
         taken = self.reload(new_graphs)
         self.assertTrue(taken.success, taken.message)
         self.assertIn('tea', taken.message)
         self.wait_for('the tea graph on /kitchen/action',
-                      lambda: self.arrivals and 'tea' in self.arrivals[-1][2], 10.0)
+                      lambda: 'tea' in (self.arrivals.last_value() or ()), 10.0)
         count = len(self.arrivals)
         self.wait_for('actions after the reload', lambda: len(self.arrivals) >= count + 8, 10.0)
 
-        with self.lock:
-            walls, stamps = [a[0] for a in self.arrivals], [a[1] for a in self.arrivals]
-            # the objects' tracks are carried over: what was present stays present (the coffee task only adds)
-            self.assertTrue(self.present[before - 1], 'nothing was present before the reload')
-            self.assertLessEqual(self.present[before - 1], self.present[before + 1])
-        wall_gap = max(b - a for a, b in zip(walls, walls[1:]))
-        stamp_gap = max(b - a for a, b in zip(stamps, stamps[1:]))
+        # the objects' tracks are carried over: what was present stays present (the coffee task only adds)
+        present = [value for _, _, value in self.present.since(before - 1)]
+        self.assertTrue(present[0], 'nothing was present before the reload')
+        self.assertLessEqual(present[0], present[2])
+        arrivals = self.arrivals.since(0)
+        wall_gap, stamp_gap = longest_pauses(arrivals)
         rospy.loginfo('%d ActionStates over the reloads; longest pause %.2f s (wall), %.2f s (stamps)'
-              % (len(walls), wall_gap, stamp_gap))
+                      % (len(arrivals), wall_gap, stamp_gap))
         self.assertLess(wall_gap, 1.0)
         self.assertLess(stamp_gap, 1.0)
 

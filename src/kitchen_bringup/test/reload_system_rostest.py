@@ -8,15 +8,13 @@ import os
 import shutil
 import subprocess
 import tempfile
-import threading
-import time
 import unittest
 
 import rospkg
 import rospy
 import rostest
 from dynamic_reconfigure.client import Client
-from kitchen_diagnostics.testing import wait_until
+from kitchen_diagnostics.testing import Arrivals, longest_pauses, wait_until
 from kitchen_msgs.msg import ActionState, ObjectArray
 from std_srvs.srv import Trigger
 
@@ -27,23 +25,12 @@ FRAME_PERIOD_S = 1.0  # of the committed bag's cameras
 
 class ReloadSystemTest(unittest.TestCase):
     def setUp(self):
-        self.lock = threading.Lock()
-        self.objects = []  # (wall time, stamp, names) of every /kitchen/objects
-        self.actions = []  # (wall time, stamp, actions) of every /kitchen/action
+        self.objects = Arrivals('/kitchen/objects', ObjectArray, lambda msg: [o.label for o in msg.objects])
+        self.actions = Arrivals('/kitchen/action', ActionState, lambda msg: tuple(msg.actions))
         self.work = tempfile.mkdtemp(prefix='reload_system_')
-        rospy.Subscriber('/kitchen/objects', ObjectArray, self.on_objects)
-        rospy.Subscriber('/kitchen/action', ActionState, self.on_action)
 
     def tearDown(self):
         shutil.rmtree(self.work, ignore_errors=True)
-
-    def on_objects(self, msg):
-        with self.lock:
-            self.objects.append((time.monotonic(), msg.header.stamp.to_sec(), [o.label for o in msg.objects]))
-
-    def on_action(self, msg):
-        with self.lock:
-            self.actions.append((time.monotonic(), msg.header.stamp.to_sec(), tuple(msg.actions)))
 
     def wait_for(self, what, condition, wall_s):
         self.assertTrue(wait_until(condition, wall_s), 'timed out waiting for %s' % what)
@@ -64,15 +51,13 @@ class ReloadSystemTest(unittest.TestCase):
 
     def named_frames_since(self, count):
         """The /kitchen/objects since the count-th in which an object has a name."""
-        with self.lock:
-            return [names for _, _, names in self.objects[count:] if any(n not in ('', 'unknown') for n in names)]
+        return [names for _, _, names in self.objects.since(count) if any(n not in ('', 'unknown') for n in names)]
 
     def test_reloads_keep_the_system_running(self):
         models, graphs = self.second_models(), self.tea_graphs()  # while the cameras calibrate
         self.wait_for('named objects on /kitchen/objects', lambda: len(self.named_frames_since(0)) >= 2, 60.0)
         self.wait_for('/kitchen/action', lambda: len(self.actions) >= 4, 10.0)
-        with self.lock:
-            start = len(self.objects), len(self.actions)
+        start = len(self.objects), len(self.actions)
 
         for camera in CAMERAS:
             node = '/%s_object_recognition' % camera
@@ -80,31 +65,28 @@ class ReloadSystemTest(unittest.TestCase):
             answer = rospy.ServiceProxy(node + '/reload', Trigger)()
             self.assertTrue(answer.success, answer.message)
             self.assertIn('from %s' % os.path.join(models, METHOD), answer.message)
-        with self.lock:
-            after_models = len(self.objects)
+        after_models = len(self.objects)
         rospy.set_param('/action_recognition/graphs_dir', graphs)
         answer = rospy.ServiceProxy('/action_recognition/reload', Trigger)()
         self.assertTrue(answer.success, answer.message)
         self.assertIn('tea', answer.message)
 
-        self.wait_for('tea on /kitchen/action', lambda: 'tea' in self.actions[-1][2], 10.0)
+        self.wait_for('tea on /kitchen/action', lambda: 'tea' in self.actions.last_value(), 10.0)
         self.wait_for('named objects after the reloads', lambda: len(self.named_frames_since(after_models)) >= 4, 20.0)
-        with self.lock:
-            objects, actions = self.objects[start[0] - 1:], self.actions[start[1] - 1:]
-            before = self.objects[max(0, start[0] - len(objects)):start[0]]  # as many, just before
+        objects, actions = self.objects.since(start[0] - 1), self.actions.since(start[1] - 1)
+        first = max(0, start[0] - len(objects))
+        before = self.objects.since(first)[:start[0] - first]  # as many, just before
         if len(before) > 1:  # what the machine's load alone does to the frames, for the record
             print('/kitchen/objects before the reloads: %d messages, longest pause %.2f s wall'
-                  % (len(before), max(b[0] - a[0] for a, b in zip(before, before[1:]))))
+                  % (len(before), longest_pauses(before)[0]))
         self.check_no_pause('/kitchen/objects', objects, 1.5 * FRAME_PERIOD_S)  # not one frame lost
         self.check_no_pause('/kitchen/action', actions, 1.0)
 
     def check_no_pause(self, topic, arrivals, max_stamp_step_s):
         """No wall-time gap of 1 s or more, and no stamp step of max_stamp_step_s or more."""
-        walls, stamps = [a[0] for a in arrivals], [a[1] for a in arrivals]
-        wall_gap = max(b - a for a, b in zip(walls, walls[1:]))
-        stamp_gap = max(b - a for a, b in zip(stamps, stamps[1:]))
+        wall_gap, stamp_gap = longest_pauses(arrivals)
         print('%s: %d messages over the reloads, longest pause %.2f s wall, %.2f s of stamps'
-              % (topic, len(walls), wall_gap, stamp_gap))
+              % (topic, len(arrivals), wall_gap, stamp_gap))
         self.assertLess(wall_gap, 1.0, topic)
         self.assertLess(stamp_gap, max_stamp_step_s, topic)
 

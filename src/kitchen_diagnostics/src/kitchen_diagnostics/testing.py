@@ -1,5 +1,6 @@
-"""What the bad-input rostests share: builders of good and bad messages, a watch on the
-/diagnostics status of a kitchen_diagnostics.InputHealth and the base of their test cases."""
+"""What the rostests share: builders of good and bad messages, a watch on the /diagnostics
+status of a kitchen_diagnostics.InputHealth and the base of the bad-input test cases, and a
+record of a topic's arrivals for the tests that a topic never pauses."""
 import io
 import threading
 import time
@@ -33,6 +34,39 @@ def wait_until(condition, timeout_s, poll_s=0.05):
 
 def wait_for_subscribers(*publishers, timeout_s=30.0):
     return wait_until(lambda: all(p.get_num_connections() > 0 for p in publishers), timeout_s, 0.1)
+
+
+class Arrivals:
+    """(wall time, stamp, value(msg)) of every message of a topic, in arrival order."""
+
+    def __init__(self, topic, msg_type, value):
+        self._lock = threading.Lock()
+        self._items = []
+        self._value = value
+        self._subscriber = rospy.Subscriber(topic, msg_type, self._on_message)
+
+    def _on_message(self, msg):
+        with self._lock:
+            self._items.append((time.monotonic(), msg.header.stamp.to_sec(), self._value(msg)))
+
+    def __len__(self):
+        with self._lock:
+            return len(self._items)
+
+    def since(self, start):
+        """A copy of the arrivals from the start-th on."""
+        with self._lock:
+            return self._items[start:]
+
+    def last_value(self):
+        with self._lock:
+            return self._items[-1][2] if self._items else None
+
+
+def longest_pauses(arrivals):
+    """(longest wall-time gap, longest stamp step) between consecutive arrivals."""
+    walls, stamps = [a[0] for a in arrivals], [a[1] for a in arrivals]
+    return max(b - a for a, b in zip(walls, walls[1:])), max(b - a for a, b in zip(stamps, stamps[1:]))
 
 
 def cloud(points, stamp, frame, fields=XYZRGB, organized=True):
