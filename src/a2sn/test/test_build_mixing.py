@@ -33,6 +33,9 @@ def test_the_default_recogniser_learns_master_and_recorded_actions_together(tmp_
     assert model.objects == master["objects"] + ["teabox"]  # the file's ids kept, the new object after them
     tea = {g.action: g for g in model.graphs}["tea"]
     assert tea.n_sequences == 2  # both recordings pooled into the one graph
+    # generated and recorded actions see moving events differently: their shares of kinds are pooled
+    assert model.pooled_kinds and yaml.safe_load(open(tmp_path / "g" / "decision.yaml"))["pooled_kinds"] is True
+    assert "pooled kinds" in result.stdout
 
 
 def test_master_and_recorded_actions_share_one_dir(tmp_path):

@@ -19,10 +19,11 @@ def chain(name, action, events, gap=2.0, length=1.0):
     return Sequence(name, action, [(e, i * gap, i * gap + length) for i, e in enumerate(events)])
 
 
-def model_of(sequences, smoothing=1.0, order_weight=0.0, threshold=0.9, duration_weight=0.0, burstiness=0.0):
+def model_of(sequences, smoothing=1.0, order_weight=0.0, threshold=0.9, duration_weight=0.0, burstiness=0.0,
+             pooled_kinds=False):
     """``threshold``: the log-odds margin of a decision."""
     return EvidenceModel(build_graphs(sequences, DT), smoothing, order_weight, duration_weight, threshold,
-                         burstiness=burstiness)
+                         burstiness=burstiness, pooled_kinds=pooled_kinds)
 
 
 def test_an_order_no_training_sequence_had_is_still_recognised():
@@ -49,6 +50,30 @@ def test_repeats_are_evidence_of_the_action_that_repeats():
     once, _ = model.run(chain("t1", "a", [12, 22]), DT)
     often, _ = model.run(chain("t2", "a", [12, 12, 12, 22]), DT)
     assert often[-1, 0] > once[-1, 0] + 0.2
+
+
+def test_with_pooled_kinds_an_action_seen_without_moving_events_does_not_gain_on_present_ones():
+    # "tea" recorded: mug 91, tea 101, sugar 31 present only; "coffee" generated: mug, coffee 41, sugar
+    # present, then coffee and sugar moving. Mug and sugar present say nothing of which of the two it is.
+    train = [chain("t%d" % i, "tea", [91, 101, 31]) for i in range(3)] + \
+            [chain("c%d" % i, "coffee", [91, 41, 31, 42, 32]) for i in range(3)]
+    shared = chain("x", "coffee", [91, 31])
+    for order_weight, duration_weight in ((0.0, 0.0), (0.5, 0.3)):
+        own, _ = model_of(train, order_weight=order_weight, duration_weight=duration_weight).run(shared, DT)
+        pooled, _ = model_of(train, order_weight=order_weight, duration_weight=duration_weight,
+                             pooled_kinds=True).run(shared, DT)
+        assert own[-1, 1] > own[-1, 0] + 0.2  # actions: coffee, tea
+        assert pooled[-1] == pytest.approx([0.5, 0.5])
+    # the object of an onset is still evidence, whatever its kind
+    pooled, _ = model_of(train, pooled_kinds=True).run(chain("y", "coffee", [91, 41, 42]), DT)
+    assert pooled[-1, 0] > 0.75
+
+
+def test_pooled_kinds_are_distributions():
+    train = [chain("a", "a", [11, 12, 21]), chain("b", "b", [31, 32, 32, 41])]
+    model = model_of(train, order_weight=0.5, duration_weight=0.3, pooled_kinds=True)
+    assert model.p_event.sum(axis=1) == pytest.approx(np.ones(2))
+    assert model.p_next.sum(axis=2) == pytest.approx(np.ones(model.p_next.shape[:2]))
 
 
 def test_with_burstiness_a_burst_of_one_event_does_not_outweigh_the_first_onsets():

@@ -36,13 +36,14 @@ def test_build_from_recordings_writes_a_loadable_evidence_directory(built):
     assert params == {"rate_hz": 1.0} and model.threshold > 0
 
 
-def test_the_burstiness_is_kept_and_a_directory_written_before_it_loads_without_it(built):
+@pytest.mark.parametrize("key, other, before", [("burstiness", 0.3, 0.0), ("pooled_kinds", True, False)])
+def test_a_choice_is_kept_and_a_directory_written_before_it_loads_without_it(built, key, other, before):
     decision = yaml.safe_load((built / "decision.yaml").read_text())
-    assert load_model_dir(str(built))[0].burstiness == decision["burstiness"]
-    rewrite(built / "decision.yaml", lambda d: d.update(burstiness=0.3))
-    assert load_model_dir(str(built))[0].burstiness == 0.3
-    rewrite(built / "decision.yaml", lambda d: d.pop("burstiness"))
-    assert load_model_dir(str(built))[0].burstiness == 0.0
+    assert getattr(load_model_dir(str(built))[0], key) == decision[key]
+    rewrite(built / "decision.yaml", lambda d: d.update({key: other}))
+    assert getattr(load_model_dir(str(built))[0], key) == other
+    rewrite(built / "decision.yaml", lambda d: d.pop(key))
+    assert getattr(load_model_dir(str(built))[0], key) == before
 
 
 @pytest.mark.parametrize("source", ["shipped directory", "built at start"])
@@ -79,6 +80,7 @@ def rewrite(path, change):
     ("decision.yaml", lambda d: d.update(order_weight=2), "order_weight must be a number in"),
     ("decision.yaml", lambda d: d.update(burstiness=-0.1), "burstiness must be a number in"),
     ("decision.yaml", lambda d: d.update(burstiness="0.1"), "burstiness must be a number in"),
+    ("decision.yaml", lambda d: d.update(pooled_kinds="yes"), "pooled_kinds must be true or false"),
     ("decision.yaml", lambda d: d.update(smoothing="1"), "smoothing must be a number"),
     ("decision.yaml", lambda d: d.update(rate_hz=0), "rate must be"),
     ("tea.yaml", lambda d: d.update(format="a2sn-graph/1"), "not an evidence graph"),

@@ -3,6 +3,7 @@ smoothing: 1.0
 order_weight: 0.25
 duration_weight: 0.0
 burstiness: 0.0
+pooled_kinds: false
 threshold: 0.1
 rate_hz: 1.0
 max_false_positives: 0.05

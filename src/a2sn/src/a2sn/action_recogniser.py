@@ -91,9 +91,10 @@ def _master_evidence_model(master_sequences, train, seed, rate_hz):
     """The evidence model ``a2sn build --master-sequences`` builds (validation generated apart)."""
     # Training is loaded only when asked for: a node given a graph directory runs without it.
     from .evidence_protocols import master_model
-    from .evidence_training import fit
+    from .evidence_training import fit, pooled_kinds_of
     objects, _, train_seqs, validation, _ = master_model(master_sequences, train, seed)
-    model, _ = fit(train_seqs, 1.0 / check_rate(rate_hz), validation=validation, objects=objects.names)
+    model, _ = fit(train_seqs, 1.0 / check_rate(rate_hz), validation=validation, objects=objects.names,
+                   pooled_kinds=pooled_kinds_of(generated=True, recorded=False))
     return model, {"rate_hz": float(rate_hz)}
 
 

@@ -259,11 +259,11 @@ def _evaluate_evidence(args):
         columns.append(("thesis Table 15.1", dict(THESIS_TABLE_15_1, alpha=THESIS_ALPHA, beta=THESIS_BETA, gamma=0.0)))
     print(format_table(columns))
     for fold in result.get("folds") or [result["selection"]]:
-        print("%straining: smoothing %g, order weight %g, duration weight %g, burstiness %g, log-odds %g (early naive "
-              "Bayes: posterior %.10g), %.1f s CPU" % ("%s: " % fold["group"] if "group" in fold else "",
-                                                      fold["smoothing"], fold["order_weight"], fold["duration_weight"],
-                                                      fold["burstiness"], fold["threshold"], fold["early_threshold"],
-                                                      fold["training_cpu_s"]))
+        print("%straining: smoothing %g, order weight %g, duration weight %g, burstiness %g, %s kinds, log-odds %g "
+              "(early naive Bayes: posterior %.10g), %.1f s CPU"
+              % ("%s: " % fold["group"] if "group" in fold else "", fold["smoothing"], fold["order_weight"],
+                 fold["duration_weight"], fold["burstiness"], "pooled" if fold["pooled_kinds"] else "own",
+                 fold["threshold"], fold["early_threshold"], fold["training_cpu_s"]))
     _write_json(args.json, result)
     return 0
 

@@ -22,11 +22,18 @@ activation-spreading form but pools the evidence of all its training sequences:
   of them; w = 0 is the multinomial (every repeat counts in full). Without it naive evidence
   piles up over a recording's dozens of repeats, wrong actions reach a high confidence late,
   and the threshold that keeps them out holds back the early decisions;
+- kinds may be pooled (``pooled_kinds``): whether an object is seen moving depends on how the
+  sequences were observed (the frame rate, the hand hiding what it lifts) as much as on the
+  action, and an action taught from recordings that saw no moving event would otherwise gain on
+  every present event against one generated from master sequences with all of its moving events.
+  P(e | action) is then P(kind of e) P(e | kind, action), the share of each kind from all actions
+  together (evidence_training.pooled_kinds_of says when);
 - the graphs' values are log-likelihoods, so their softmax is the posterior of each action
   given the onsets so far (uniform prior). An action is recognised while its posterior is at
   least the calibrated threshold (calibration.py).
 
-Every number is chosen on the training sequences alone (evidence_training.fit): ``s``, ``mu``, ``w`` by the
+Every number is chosen on the training sequences alone (evidence_training.fit): ``s``, ``mu``, ``w`` (and
+the pooled kinds of recordings) by the
 forced-choice accuracy at 25/50/75 % and at the end and the early true positives on
 validation folds held out of the training sequences (nested cross-validation: inner
 leave-one-group-out, or stratified folds), the threshold for at most 5 % false positives on
@@ -119,19 +126,23 @@ class EvidenceGraph:
 
 class EvidenceModel:
     """The graphs of all actions with their weights for one smoothing ``s``, order weight ``mu``,
-    duration weight ``nu`` and burstiness ``w``."""
+    duration weight ``nu``, burstiness ``w`` and pooled kinds or not."""
 
     def __init__(self, graphs, smoothing, order_weight, duration_weight=0.0, threshold=None, objects=None,
-                 burstiness=0.0):
+                 burstiness=0.0, pooled_kinds=False):
         if not graphs:
             raise ValueError("no graphs")
         self.graphs = sorted(graphs, key=lambda g: g.action)
         self.actions = [g.action for g in self.graphs]
         self.smoothing, self.order_weight, self.threshold = float(smoothing), float(order_weight), threshold
         self.duration_weight, self.burstiness = float(duration_weight), float(burstiness)
+        self.pooled_kinds = bool(pooled_kinds)
         self.objects = list(objects) if objects is not None else None
         self.vocabulary = sorted(set().union(*(g.events for g in self.graphs)))
         self._sorted_vocabulary = np.array(self.vocabulary, dtype=int)
+        # (events + unseen, kinds + 1): each target's kind (present, moving); "unseen" is a kind of its own
+        kinds = sorted({e % 10 for e in self.vocabulary})
+        self._kind_of_target = np.eye(len(kinds) + 1)[[kinds.index(e % 10) for e in self.vocabulary] + [len(kinds)]]
         self.weights = self._weights()
         self.per_second = self._per_second()
 
@@ -141,9 +152,7 @@ class EvidenceModel:
         seconds = np.zeros((len(self.graphs), len(self.vocabulary) + 1))
         for g, graph in enumerate(self.graphs):
             seconds[g, self._targets(list(graph.active_s))] = list(graph.active_s.values())
-        s = self.smoothing
-        p = (seconds + s) / (seconds.sum(axis=1, keepdims=True) + s * seconds.shape[1])
-        return self.duration_weight * np.log(p)
+        return self.duration_weight * np.log(self._smoothed(seconds, seconds.sum(axis=0)))
 
     def active_gain(self, active, dt):
         """The value each graph gains from the events ``active`` during one tick of ``dt``."""
@@ -153,7 +162,7 @@ class EvidenceModel:
         """(graphs, sources, targets) log weights of first onsets; sources: the events, "unseen",
         START; targets: the events, "unseen" (an event no graph saw). Keeps P(e | action) and
         P(e | source, action) for the repeats (``gains``)."""
-        v, s, mu = len(self.vocabulary), self.smoothing, self.order_weight
+        v, mu = len(self.vocabulary), self.order_weight
         unigram = np.zeros((len(self.graphs), v + 1))
         pairs = np.zeros((len(self.graphs), v + 2, v + 1))
         for g, graph in enumerate(self.graphs):
@@ -161,9 +170,22 @@ class EvidenceModel:
             if graph.transitions:
                 sources, targets = np.array(list(graph.transitions), dtype=int).T
                 pairs[g, self._sources(sources), self._targets(targets)] = list(graph.transitions.values())
-        self.p_event = (unigram + s) / (unigram.sum(axis=1, keepdims=True) + s * (v + 1))
-        self.p_next = (pairs + s) / (pairs.sum(axis=2, keepdims=True) + s * (v + 1))
+        self.p_event = self._smoothed(unigram, unigram.sum(axis=0))
+        self.p_next = self._smoothed(pairs, unigram.sum(axis=0))
         return np.log(mu * self.p_next + (1.0 - mu) * self.p_event[:, None, :])
+
+    def _smoothed(self, counts, all_actions):
+        """Distributions over the targets (last axis) of ``counts``, Laplace-smoothed by ``s``. With
+        pooled kinds (module docstring) the share of each kind is that of ``all_actions``' counts
+        (targets,), and ``counts`` only say which event of that kind."""
+        s = self.smoothing
+        if not self.pooled_kinds:
+            return (counts + s) / (counts.sum(axis=-1, keepdims=True) + s * counts.shape[-1])
+        kind = self._kind_of_target
+        targets_of_kind = kind.sum(axis=0)
+        share = (all_actions @ kind + s * targets_of_kind) / (all_actions.sum() + s * counts.shape[-1])
+        within = (counts + s) / ((counts @ kind + s * targets_of_kind) @ kind.T)
+        return share @ kind.T * within
 
     def gains(self, sources, events, repeats, n_before):
         """(onsets, graphs) values gained by onsets of ``events`` after ``sources`` (START for

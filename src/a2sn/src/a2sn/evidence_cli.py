@@ -41,14 +41,18 @@ def build(args, replace_graph_dir):
     else:
         objects, _, train_seqs, validation, _ = evidence_protocols.master_model(
             args.master_sequences, args.train, args.seed, args.validation, args.hold_present)
-    model, selection = evidence_training.fit(train_seqs, dt, validation=validation, objects=objects.names)
+    pooled_kinds = evidence_training.pooled_kinds_of(generated=bool(args.master_sequences),
+                                                     recorded=bool(args.sequences))
+    model, selection = evidence_training.fit(train_seqs, dt, validation=validation, objects=objects.names,
+                                             pooled_kinds=pooled_kinds)
     replace_graph_dir(args.out, lambda directory: evidence_files.save_model(directory, model, rate_hz, selection))
     for g in model.graphs:
         print("%-16s %4d sequences %4d events %4d transitions" % (g.action, g.n_sequences, len(g.onsets),
                                                                  len(g.transitions)))
-    print("smoothing %g, order weight %g, duration weight %g, burstiness %g, log-odds %g (chosen on %d validation "
-          "sequences, %d fold(s), training %.1f s CPU) -> %s"
-          % (model.smoothing, model.order_weight, model.duration_weight, model.burstiness, model.threshold,
+    print("smoothing %g, order weight %g, duration weight %g, burstiness %g, %s kinds, log-odds %g (chosen on %d "
+          "validation sequences, %d fold(s), training %.1f s CPU) -> %s"
+          % (model.smoothing, model.order_weight, model.duration_weight, model.burstiness,
+             "pooled" if model.pooled_kinds else "own", model.threshold,
              selection["n_validation"],
              selection["n_folds"], selection["training_cpu_s"], args.out))
     return 0

@@ -7,13 +7,15 @@ One ``<action>.yaml`` per action and a ``decision.yaml``:
     objects: [cereals, cacao, ...]            order_weight: 0.25
     sequences: 5                              duration_weight: 0.0
     onsets:                                   burstiness: 0.1
+                                              pooled_kinds: true
                                               threshold: 3      # log-odds
       - {event: 91, count: 5, active_s: 210}  rate_hz: 1.0
     transitions:                              max_false_positives: 0.05
       - {source: 0, target: 91, count: 5}     n_validation: 300
                                               n_folds: 1
 
-``burstiness`` may be absent (older directories: 0, no repeat discount). ``source: 0`` is the
+``burstiness`` and ``pooled_kinds`` may be absent (older directories: 0, no repeat discount; false,
+each action's own share of present and moving onsets). ``source: 0`` is the
 start node, ``active_s`` the seconds the event was active in the action's training sequences.
 The counts must agree: the transitions into an event add up to its onsets (each onset follows
 one node) and those out of the start node to the sequences. A key the format does not have, a
@@ -36,7 +38,8 @@ RECOGNISER = "evidence"
 GRAPH_KEYS = ("format", "action", "objects", "sequences", "onsets", "transitions")
 DECISION_KEYS = ("recogniser", "smoothing", "order_weight", "duration_weight", "threshold", "rate_hz",
                  "max_false_positives", "n_validation", "n_folds")
-OPTIONAL_DECISION_KEYS = {"burstiness": 0.0}  # key: its value in the directories written before it
+#: key: its value in the directories written before it
+OPTIONAL_DECISION_KEYS = {"burstiness": 0.0, "pooled_kinds": False}
 INF = float("inf")
 
 
@@ -53,6 +56,7 @@ def save_model(out_dir, model, rate_hz, selection):
             yaml.safe_dump(doc, f, default_flow_style=None, sort_keys=False)
     decision = {"recogniser": RECOGNISER, "smoothing": model.smoothing, "order_weight": model.order_weight,
                 "duration_weight": model.duration_weight, "burstiness": model.burstiness,
+                "pooled_kinds": model.pooled_kinds,
                 "threshold": float(model.threshold), "rate_hz": float(rate_hz),
                 "max_false_positives": MAX_FALSE_POSITIVES, "n_validation": int(selection["n_validation"]),
                 "n_folds": int(selection["n_folds"])}
@@ -138,6 +142,8 @@ def _load_decision(path):
         if not is_number(value) or not low <= value <= high or (key == "smoothing" and value == 0):
             raise A2SNError("%s: %s must be a number in %s, got %r"
                             % (path, key, "(0, inf)" if key == "smoothing" else "[%g, %g]" % (low, high), value))
+    if not isinstance(doc["pooled_kinds"], bool):
+        raise A2SNError("%s: pooled_kinds must be true or false, got %r" % (path, doc["pooled_kinds"]))
     try:
         check_rate(doc["rate_hz"])
         for key in ("n_validation", "n_folds"):
@@ -169,5 +175,6 @@ def load_model_dir(path):
     if len({g.action for g in graphs}) != len(graphs):
         raise A2SNError("%s: several graphs for one action" % path)
     model = EvidenceModel(graphs, decision["smoothing"], decision["order_weight"], decision["duration_weight"],
-                          decision["threshold"], list(object_lists.pop()), decision["burstiness"])
+                          decision["threshold"], list(object_lists.pop()), decision["burstiness"],
+                          decision["pooled_kinds"])
     return model, {"rate_hz": float(decision["rate_hz"])}

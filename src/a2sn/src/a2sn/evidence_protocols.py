@@ -26,10 +26,12 @@ def _runs(model, tests, dt):
     return [p for p, _ in runs], [d for _, d in runs]
 
 
-def _fold(train_seqs, tests, dt, group=None, validation=None, objects=None):
-    """The three recognisers trained on ``train_seqs`` and run on ``tests``:
-    {name: (posteriors, decisions)}, the evidence model's selection, the actions."""
-    model, selection = evidence_training.fit(train_seqs, dt, group, validation, objects)
+def _fold(train_seqs, tests, dt, group=None, validation=None, objects=None, generated=False):
+    """The three recognisers trained on ``train_seqs`` (``generated`` from master sequences, else
+    recorded) and run on ``tests``: {name: (posteriors, decisions)}, the evidence model's selection,
+    the actions."""
+    model, selection = evidence_training.fit(train_seqs, dt, group, validation, objects,
+                                             evidence_training.pooled_kinds_of(generated, not generated))
     early = early_baseline.EarlyNaiveBayes(train_seqs, dt, group, validation)
     bayes = NaiveBayes(group_by_action(train_seqs))
     unknown = sorted({s.action for s in tests} - set(model.actions))
@@ -105,7 +107,8 @@ def master_protocol(path, n_train, n_tests, seed, rate_hz, n_validation=100, hol
     objects, generators, train_seqs, validation, test_rng = master_model(path, n_train, seed, n_validation,
                                                                          hold_present)
     tests = generate_tests(generators, n_tests, test_rng, hold_present)
-    runs, selection, model = _fold(train_seqs, tests, dt, validation=validation, objects=objects.names)
+    runs, selection, model = _fold(train_seqs, tests, dt, validation=validation, objects=objects.names,
+                                   generated=True)
     result = _score(runs, tests, model.actions, dt)
     result.update(protocol="master-sequences", recogniser=RECOGNISER, seed=seed, n_train=n_train,
                   hold_present=hold_present, rate_hz=rate_hz, selection=selection,
