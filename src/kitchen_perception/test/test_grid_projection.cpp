@@ -107,6 +107,30 @@ TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)
   EXPECT_GT(eye.z(), scene.tableTop() + 0.3f);
 }
 
+TEST(InImage, HoldsForTheCameraACloudWasTakenByNotForAWiderOne)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera taken_by = test::tableCamera(scene);
+  const Flattened flat(*scene.render(taken_by, test::kNoise));
+  const PinholeCamera camera = fitPinhole(*flat.cloud, Eigen::Isometry3f::Identity());
+  EXPECT_TRUE(inImage(*flat.cloud, camera));
+  // The same cloud beside the points of a second camera turned 90 degrees: a merged cloud.
+  Cloud merged = *flat.cloud;
+  const Eigen::Isometry3f turned(Eigen::AngleAxisf(static_cast<float>(M_PI) / 2.f, Eigen::Vector3f::UnitY()));
+  for (const PointT& p : flat.cloud->points)
+  {
+    PointT q = p;
+    q.getVector3fMap() = turned * p.getVector3fMap();
+    merged.push_back(q);
+  }
+  EXPECT_FALSE(inImage(merged, camera));
+  // A camera moved sideways by half its field of view sees too few of them.
+  PinholeCamera shifted = camera;
+  shifted.cx -= 0.5f * static_cast<float>(camera.width);
+  EXPECT_FALSE(inImage(*flat.cloud, shifted));
+  EXPECT_FALSE(inImage(Cloud(), camera));
+}
+
 /// The best fraction of `object` (organized pixel indices) covered by one of
 /// `objects` (indices into `flat`), by IoU.
 double bestIoU(const std::vector<int>& object, const std::vector<Object>& objects, const Flattened& flat)

@@ -29,6 +29,11 @@ struct PinholeCamera
 /// within 60 degrees of its optical axis, as a depth camera's do.
 bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose);
 
+/// Whether 95 % of the cloud's finite points fall inside `camera`'s image, as
+/// a cloud taken by it does (cropped, NaNs removed); a cloud merged from
+/// several cameras does not.
+bool inImage(const Cloud& cloud, const PinholeCamera& camera);
+
 /// Where an unorganized cloud is seen from when no sensor pose is known: the
 /// origin for a cloud in its sensor's frame (seenFrom the origin), else
 /// viewpointAbove with z up (a world frame, REP 103).

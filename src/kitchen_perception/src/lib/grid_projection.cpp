@@ -118,6 +118,21 @@ bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose)
   return finite > 0 && in_front >= 0.95 * static_cast<double>(finite);
 }
 
+bool inImage(const Cloud& cloud, const PinholeCamera& camera)
+{
+  const Eigen::Isometry3f camera_from_cloud = camera.pose.inverse();
+  std::size_t finite = 0, inside = 0;
+  for (const PointT& p : cloud.points)
+    if (isFinite(p))
+    {
+      ++finite;
+      const Eigen::Vector3f q = camera_from_cloud * p.getVector3fMap();
+      const float u = camera.fx * q.x() / q.z() + camera.cx, v = camera.fy * q.y() / q.z() + camera.cy;
+      inside += q.z() > 0.f && u > -0.5f && v > -0.5f && u < camera.width - 0.5f && v < camera.height - 0.5f;
+    }
+  return finite > 0 && inside >= 0.95 * static_cast<double>(finite);
+}
+
 Eigen::Vector3f viewpointOf(const Cloud& cloud)
 {
   if (seenFrom(cloud, Eigen::Isometry3f::Identity()))

@@ -23,26 +23,6 @@ PinholeCamera pinholeFromInfo(const sensor_msgs::CameraInfo& info, const Eigen::
   return camera;
 }
 
-namespace
-{
-/// Whether 95 % of the cloud's finite points fall inside `camera`'s image, as a cloud taken by
-/// it does (cropped, NaNs removed); a cloud merged from several cameras does not.
-bool inImage(const Cloud& cloud, const PinholeCamera& camera)
-{
-  const Eigen::Isometry3f camera_from_cloud = camera.pose.inverse();
-  std::size_t finite = 0, inside = 0;
-  for (const PointT& p : cloud.points)
-    if (isFinite(p))
-    {
-      ++finite;
-      const Eigen::Vector3f q = camera_from_cloud * p.getVector3fMap();
-      const float u = camera.fx * q.x() / q.z() + camera.cx, v = camera.fy * q.y() / q.z() + camera.cy;
-      inside += q.z() > 0.f && u > -0.5f && v > -0.5f && u < camera.width - 0.5f && v < camera.height - 0.5f;
-    }
-  return finite > 0 && inside >= 0.95 * static_cast<double>(finite);
-}
-}  // namespace
-
 void CameraModel::subscribe(ros::NodeHandle& nh, const std::string& topic)
 {
   subscriber_ = nh.subscribe(topic, 1, &CameraModel::onInfo, this);
