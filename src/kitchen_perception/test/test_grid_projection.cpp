@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -95,6 +96,36 @@ TEST(GridProjection, AHiddenPointJoinsTheSetOfTheNearPointInFrontOfIt)
   EXPECT_EQ(sets[1], (std::vector<int>{ 0 }));
   // Too far behind for the tolerance: in no set.
   EXPECT_EQ(projection.toInput({ { 52 } }, 0.001f)[0], (std::vector<int>{ 52 }));
+}
+
+TEST(GridProjection, HiddenPointsJoinTheSetInFrontOfThemThroughTheirNeighbours)
+{
+  // A 12 x 12 lattice 1 m away; behind pixel (4, 4) a chain of points 5 mm
+  // apart reaching 30 mm back (a side behind a top), one point behind (5, 4)
+  // and one behind (6, 4).
+  Cloud cloud;
+  for (int v = 0; v < 12; ++v)
+    for (int u = 0; u < 12; ++u)
+      cloud.push_back(PointT(0.002f * u, 0.002f * v, 1.f));
+  const auto behind = [&](int u, int v, float z) { cloud.push_back(PointT(0.002f * u * z, 0.002f * v * z, z)); };
+  for (int k = 1; k <= 6; ++k)
+    behind(4, 4, 1.f + 0.005f * k);  // input indices 144..149
+  behind(5, 4, 1.003f);              // 150
+  behind(6, 4, 1.003f);              // 151
+  const GridProjection projection(cloud, fitPinhole(cloud, Eigen::Isometry3f::Identity()));
+  const std::vector<std::vector<int>> sets = projection.toInput({ { 52 }, { 53 } }, 0.016f);
+  // The whole chain, beyond the tolerance from the pixel's own point; the
+  // point behind (5, 4) joins the set of its own pixel, not the nearer chain;
+  // the one behind (6, 4), a pixel of no set, none.
+  EXPECT_EQ(sets[0], (std::vector<int>{ 52, 144, 145, 146, 147, 148, 149 }));
+  EXPECT_EQ(sets[1], (std::vector<int>{ 53, 150 }));
+  // Only the points may_join accepts; the chain goes on past a refused one
+  // within the tolerance (10 mm), not past three (20 mm).
+  const auto refusing = [&](int first, int last) {
+    return projection.toInput({ { 52 } }, 0.016f, [=](int i) { return i < first || i > last; })[0];
+  };
+  EXPECT_EQ(refusing(146, 146), (std::vector<int>{ 52, 144, 145, 147, 148, 149 }));
+  EXPECT_EQ(refusing(146, 148), (std::vector<int>{ 52, 144, 145 }));
 }
 
 TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)
@@ -267,5 +298,45 @@ TEST(UnorganizedSegmentation, FindsTheObjectsOfASparseVoxelizedCloud)
   PipelineParams params;
   params.preprocessor.min_z = scene.tableTop() - 0.1;
   expectTheFourObjects(Pipeline(params).run(sparse).objects, sparse_labels);
+}
+
+// Two cameras on opposite sides of the table, their world-frame points merged
+// into one unorganized cloud with no pose: seen from straight above, the sides
+// behind each top join it, and the boxes span the objects' whole footprints.
+TEST(UnorganizedSegmentation, BoxesOfAMergedCloudSpanTheWholeObjects)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera front = test::tableCamera(scene);
+  const SyntheticCamera back = SyntheticCamera::lookingAt(Eigen::Vector3f(0.9f, 0.5f, scene.tableTop() + 0.8f),
+                                                          Eigen::Vector3f(0.f, 0.f, scene.tableTop()));
+  Cloud::Ptr merged(new Cloud);
+  std::vector<int> merged_labels;
+  for (const SyntheticCamera& camera : { front, back })
+  {
+    std::vector<int> labels;
+    const Cloud::Ptr world = test::toWorld(*scene.render(camera, test::kNoise, 7, &labels), camera);
+    for (std::size_t i = 0; i < world->size(); ++i)
+      if (isFinite((*world)[i]))
+      {
+        merged->push_back((*world)[i]);
+        merged_labels.push_back(labels[i]);
+      }
+  }
+  PipelineParams params;
+  params.preprocessor.min_z = scene.tableTop() - 0.1;
+  const std::vector<Object> objects = Pipeline(params).run(merged).objects;
+  expectTheFourObjects(objects, merged_labels);
+  std::vector<Eigen::Vector3f> centres;
+  for (const SyntheticBox& box : scene.boxes)
+    centres.push_back(box.center);
+  for (const SyntheticCylinder& cylinder : scene.cylinders)
+    centres.push_back(cylinder.base + Eigen::Vector3f(0.f, 0.f, 0.5f * cylinder.height));
+  for (const Eigen::Vector3f& centre : centres)
+  {
+    float nearest = std::numeric_limits<float>::max();
+    for (const Object& o : objects)
+      nearest = std::min(nearest, (o.box.center - centre).norm());
+    EXPECT_LT(nearest, 0.01f) << "object at " << centre.transpose();
+  }
 }
 }  // namespace

@@ -131,3 +131,25 @@ def test_a_small_clutter_scene_renders_with_labels_that_match_its_objects(tmp_pa
     # Points outside the table volume are cut, as the kitchen's crop box does.
     world_z = (sim.cameras[0].optical_pose.apply(np.stack([data['x'], data['y'], data['z']], -1).reshape(-1, 3))[:, 2])
     assert np.nanmin(world_z) > sim.kitchen.table_height - 0.06
+
+
+def test_merged_views_are_one_world_frame_cloud_labelled_on_every_view(tmp_path):
+    make_dataset(str(tmp_path), [5], counts=(12, 12), camera_count=2, merged=True, log=lambda m: None)
+    fields, data = read_pcd(str(tmp_path / 'merged' / 'clutter_seed00005_merged.pcd'))
+    record = json.loads((tmp_path / 'merged' / 'clutter_seed00005_merged.json').read_text())
+    assert fields == ['x', 'y', 'z', 'rgb', 'label'] and data.shape[0] == 1 and record['frame'] == 'world'
+    views = [read_pcd(str(tmp_path / ('clutter_seed00005_cam%d.pcd' % k)))[1] for k in (1, 2)]
+    assert data.shape[1] == sum(np.count_nonzero(np.isfinite(v['z'])) for v in views)   # every view's points
+    labels = data['label'][0]
+    points = np.stack([data['x'][0], data['y'][0], data['z'][0]], axis=1)
+    assert np.isfinite(points).all()
+    sim = Simulator(5, 'clutter', camera_count=2, objects=12)
+    assert points[:, 2].min() > sim.kitchen.table_height - 0.06                       # the crop, in the world frame
+    assert sorted(int(i) for i in np.unique(labels[labels >= 20]) // 10) == sorted(o['id'] for o in record['objects'])
+    for obj in record['objects']:
+        mask = labels == 10 * obj['id']
+        assert np.count_nonzero(mask) == obj['points'] and obj['cameras']
+        # Labelled on each view that has its points, seen by the rule or not: at least as many as any one view.
+        assert obj['points'] >= max(np.count_nonzero(v['label'] == 10 * obj['id']) for v in views)
+        reach = np.linalg.norm(sim.kitchen.by_name[obj['name']].size) / 2 + 0.03
+        assert np.percentile(np.linalg.norm(points[mask] - obj['centre'], axis=1), 95) < reach

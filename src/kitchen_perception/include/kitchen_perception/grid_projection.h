@@ -4,6 +4,7 @@
 
 #include "kitchen_perception/types.h"
 
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -39,11 +40,12 @@ bool inImage(const Cloud& cloud, const PinholeCamera& camera);
 /// viewpointAbove with z up (a world frame, REP 103).
 Eigen::Vector3f viewpointOf(const Cloud& cloud);
 
-/// A viewpoint for a cloud in a world frame whose up axis is `up`: 1.2 m from
-/// the points' median, 60 degrees above the horizon, on the -y side of frameWithUp(up).
-/// A merged or reconstructed scene has no single sensor; from there a table's
-/// top and the objects' fronts are in view, at the range of a Kinect over a
-/// table, for which the segmentation's tolerances are set.
+/// A viewpoint for a cloud in a world frame whose up axis is `up`: 1.2 m
+/// straight above the points' median. A merged or reconstructed scene has no
+/// single sensor; from straight above no object standing on the surface hides
+/// another, every top is in view, and the sides the cloud holds lie behind the
+/// tops they belong to (GridProjection::toInput joins them), at the range of a
+/// Kinect over a table, for which the segmentation's tolerances are set.
 Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up);
 
 /// The pose of the camera an unorganized cloud is projected through: the
@@ -84,12 +86,24 @@ public:
   /// The fraction of the finite input points the grid holds (the others are hidden).
   double heldFraction() const { return static_cast<double>(held_) / static_cast<double>(held_ + hidden_.size()); }
 
-  /// Each set of grid pixels as input indices, sorted. A hidden point joins the
-  /// set holding the nearest point among its pixel and the 8 around it, if
-  /// that point is within `tolerance` times its range from the camera.
-  std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance) const;
+  /// Each set of grid pixels as input indices, sorted. The hidden points join
+  /// them layer by layer: a hidden point joins the set of the nearest point that
+  /// joined in the layer before (the sets' own pixels first) among its pixel and
+  /// the 8 around it, if that point is within `tolerance` times its range from
+  /// the camera. So the sides of an object that a merged cloud holds behind its
+  /// top join it, as far as they are connected. Only the hidden points
+  /// `may_join` accepts (all without it) join.
+  std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance,
+                                        const std::function<bool(int)>& may_join = {}) const;
 
 private:
+  /// A point joining a set: at `distance` from the point it joined through.
+  struct Joined
+  {
+    float distance;
+    int index, pixel, set;
+  };
+
   const Cloud& input_;
   PinholeCamera camera_;
   Cloud::Ptr grid_;

@@ -29,6 +29,9 @@ struct SurfaceOfPixel
   std::vector<int> stands_on;
   std::vector<int> lies_on;
 };
+/// The surface `p` stands on (the nearest below it, between `surface_border`
+/// and `max_obj_height` above it and over its box grown by the border), or -1.
+int standsOn(const Eigen::Vector3f& p, const std::vector<Surface>& surfaces, const ObjectSegmentationParams& params);
 SurfaceOfPixel assignSurfaces(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const ObjectSegmentationParams& params);
 
@@ -299,6 +302,15 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
 /// minus the median of those within 1.5 cm of it (the highest alone
 /// overshoots by the depth noise).
 float topOvershoot(std::vector<float> heights);
+
+/// The box of `indices` on `surface` (z along its normal), its top lowered by topOvershoot.
+OrientedBox topTrimmedBox(const Cloud& cloud, const std::vector<int>& indices, const Surface& surface);
+
+/// An object's box and centroid again from all its points `object.indices` of
+/// `cloud` (an unorganized cloud's, with the points its grid hid: the sides of
+/// an object that a merged cloud holds), the bottom no higher than before (the
+/// grid's rules put it on the surface where the object reaches down or is hidden).
+void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, Object& object);
 
 /// Whether segment `id`'s bottom (its points up to 3 cm above `bottom`, the
 /// height of its box's bottom) is hidden behind a nearer occluder: the pixels

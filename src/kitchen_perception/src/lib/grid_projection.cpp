@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <unordered_map>
 #include <string>
 
 namespace kitchen_perception
@@ -87,6 +89,7 @@ float densityFocalLength(const Rays& rays)
   const double area = cell * cell * static_cast<double>(std::count(occupied.begin(), occupied.end(), 1));
   return static_cast<float>(std::sqrt(0.5 * static_cast<double>(rays.a.size()) / area));
 }
+
 }  // namespace
 
 Eigen::Isometry3f PinholeCamera::lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
@@ -158,9 +161,7 @@ Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up)
   // The tolerances grow with the range as a Kinect's noise does: a virtual
   // camera farther away than a real one at a table would loosen them.
   const float distance = 1.2f;
-  const float elevation = static_cast<float>(M_PI) / 3.f;
-  const Eigen::Matrix3f frame = frameWithUp(up.normalized());  // columns: x, y, up
-  return median + distance * (-std::cos(elevation) * frame.col(1) + std::sin(elevation) * frame.col(2));
+  return median + distance * up.normalized();
 }
 
 Eigen::Isometry3f projectionPose(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up)
@@ -261,45 +262,74 @@ GridProjection::GridProjection(const Cloud& cloud, const PinholeCamera& camera)
   }
 }
 
-std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vector<int>>& pixel_sets,
-                                                      float tolerance) const
+std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance,
+                                                      const std::function<bool(int)>& may_join) const
 {
-  std::vector<int> set_of(input_index_.size(), -1);
+  // The hidden points that may join, grouped by pixel; those still free are
+  // kept at the front of their pixel's group.
+  const std::size_t pixels = input_index_.size();
+  std::vector<int> group_start(pixels + 1, 0);
+  for (const auto& [i, pixel] : hidden_)
+    if (pixel >= 0 && (!may_join || may_join(i)))
+      ++group_start[static_cast<std::size_t>(pixel) + 1];
+  std::partial_sum(group_start.begin(), group_start.end(), group_start.begin());
+  std::vector<int> grouped(static_cast<std::size_t>(group_start.back()));
+  std::vector<int> free_end(group_start.begin(), group_start.end() - 1);
+  for (const auto& [i, pixel] : hidden_)
+    if (pixel >= 0 && (!may_join || may_join(i)))
+      grouped[static_cast<std::size_t>(free_end[static_cast<std::size_t>(pixel)]++)] = i;
+
   std::vector<std::vector<int>> sets(pixel_sets.size());
+  std::vector<int> set_of(pixels, -1);
+  for (std::size_t s = 0; s < pixel_sets.size(); ++s)
+    for (int pixel : pixel_sets[s])
+      set_of[static_cast<std::size_t>(pixel)] = static_cast<int>(s);
+  std::vector<Joined> front;  // the points that joined last: the sets' own pixels first
   for (std::size_t s = 0; s < pixel_sets.size(); ++s)
     for (int pixel : pixel_sets[s])
     {
-      set_of[pixel] = static_cast<int>(s);
-      sets[s].push_back(input_index_[pixel]);
+      sets[s].push_back(input_index_[static_cast<std::size_t>(pixel)]);
+      front.push_back({ 0.f, input_index_[static_cast<std::size_t>(pixel)], pixel, static_cast<int>(s) });
     }
+  std::unordered_map<int, Joined> nearest;  // free input index -> how it joins
   const int width = camera_.width, height = camera_.height;
-  for (const auto& [i, pixel] : hidden_)
+  while (!front.empty())
   {
-    if (pixel < 0)
-      continue;
-    const Eigen::Vector3f p = input_[i].getVector3fMap();
-    const float range = (p - camera_.pose.translation()).norm();
-    float best = tolerance * range;
-    int best_set = -1;
-    const int u = pixel % width, v = pixel / width;
-    for (int dv = -1; dv <= 1; ++dv)
-      for (int du = -1; du <= 1; ++du)
-      {
-        const int uu = u + du, vv = v + dv;
-        if (uu < 0 || vv < 0 || uu >= width || vv >= height)
-          continue;
-        const int j = vv * width + uu;
-        if (set_of[j] < 0)
-          continue;
-        const float distance = ((*grid_)[j].getVector3fMap() - p).norm();
-        if (distance < best)
+    nearest.clear();
+    for (const Joined& m : front)
+    {
+      const Eigen::Vector3f p = input_[m.index].getVector3fMap();
+      const int u = m.pixel % width, v = m.pixel / width;
+      for (int vv = std::max(0, v - 1); vv <= std::min(height - 1, v + 1); ++vv)
+        for (int uu = std::max(0, u - 1); uu <= std::min(width - 1, u + 1); ++uu)
         {
-          best = distance;
-          best_set = set_of[j];
+          // Only the points behind the set's own pixels: its far side.
+          const int j = vv * width + uu;
+          if (set_of[static_cast<std::size_t>(j)] != m.set)
+            continue;
+          for (int k = group_start[static_cast<std::size_t>(j)]; k < free_end[static_cast<std::size_t>(j)]; ++k)
+          {
+            const int i = grouped[static_cast<std::size_t>(k)];
+            const Eigen::Vector3f q = input_[i].getVector3fMap();
+            const float distance = (q - p).norm();
+            if (distance >= tolerance * (q - camera_.pose.translation()).norm())
+              continue;
+            const auto [entry, added] = nearest.try_emplace(i, Joined{ distance, i, j, m.set });
+            if (!added && distance < entry->second.distance)
+              entry->second = { distance, i, j, m.set };
+          }
         }
-      }
-    if (best_set >= 0)
-      sets[best_set].push_back(i);
+    }
+    front.clear();
+    for (const auto& [i, joined] : nearest)
+    {
+      sets[static_cast<std::size_t>(joined.set)].push_back(i);
+      front.push_back(joined);
+      // No longer free: behind its pixel's free points.
+      const std::size_t pixel = static_cast<std::size_t>(joined.pixel);
+      const auto at = std::find(grouped.begin() + group_start[pixel], grouped.begin() + free_end[pixel], i);
+      std::iter_swap(at, grouped.begin() + --free_end[pixel]);
+    }
   }
   for (std::vector<int>& set : sets)
     std::sort(set.begin(), set.end());

@@ -63,6 +63,36 @@ bool bottomHidden(int width, int height, const Cloud& cloud, const Segments& seg
   return hidden > seen;
 }
 
+OrientedBox topTrimmedBox(const Cloud& cloud, const std::vector<int>& indices, const Surface& surface)
+{
+  OrientedBox box = fitBox(cloud, indices, surface.normal());
+  std::vector<float> heights;
+  heights.reserve(indices.size());
+  for (int i : indices)
+    heights.push_back(surface.height(cloud[i].getVector3fMap()));
+  const float overshoot = topOvershoot(std::move(heights));
+  box.center -= 0.5f * overshoot * surface.normal();
+  box.dimensions.z() -= overshoot;
+  return box;
+}
+
+void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, Object& object)
+{
+  const Surface& surface = surfaces[object.surface_index];
+  const float grid_bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
+  object.box = topTrimmedBox(cloud, object.indices, surface);
+  const float bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
+  if (grid_bottom < bottom)
+  {
+    object.box.center -= 0.5f * (bottom - grid_bottom) * surface.normal();
+    object.box.dimensions.z() += bottom - grid_bottom;
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i : object.indices)
+    sum += cloud[i].getVector3fMap().cast<double>();
+  object.centroid = (sum / static_cast<double>(object.indices.size())).cast<float>();
+}
+
 Object describeObject(int width, int height, const Cloud& cloud, const std::vector<Surface>& surfaces,
                       const std::vector<int>& stands_on, const Segments& segments, int id,
                       const Eigen::Vector3f& viewpoint, float focal, const ObjectSegmentationParams& params)
@@ -79,15 +109,7 @@ Object describeObject(int width, int height, const Cloud& cloud, const std::vect
   object.surface_index = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
   object.centroid = (sum / static_cast<double>(indices.size())).cast<float>();
   const Surface& surface = surfaces[object.surface_index];
-  object.box = fitBox(cloud, indices, surface.normal());
-
-  std::vector<float> heights;
-  heights.reserve(indices.size());
-  for (int i : indices)
-    heights.push_back(surface.height(cloud[i].getVector3fMap()));
-  const float overshoot = topOvershoot(std::move(heights));
-  object.box.center -= 0.5f * overshoot * surface.normal();
-  object.box.dimensions.z() -= overshoot;
+  object.box = topTrimmedBox(cloud, indices, surface);
 
   // The lowest band is cut off as surface: an object reaching down to it
   // stands on the surface, so its box does too. So does an object whose

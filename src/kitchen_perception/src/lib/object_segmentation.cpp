@@ -38,11 +38,27 @@ struct UnionFind
 };
 }  // namespace
 
+int standsOn(const Eigen::Vector3f& p, const std::vector<Surface>& surfaces, const ObjectSegmentationParams& params)
+{
+  const float border = static_cast<float>(params.surface_border);
+  float best = static_cast<float>(params.max_obj_height);
+  int on = -1;
+  for (std::size_t s = 0; s < surfaces.size(); ++s)
+  {
+    const float h = surfaces[s].height(p);
+    if (h > border && h < best && surfaces[s].above(p, border))
+    {
+      best = h;
+      on = static_cast<int>(s);
+    }
+  }
+  return on;
+}
+
 SurfaceOfPixel assignSurfaces(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const ObjectSegmentationParams& params)
 {
   const float border = static_cast<float>(params.surface_border);
-  const float max_height = static_cast<float>(params.max_obj_height);
   const std::size_t n = cloud.size();
   SurfaceOfPixel surface_of{ std::vector<int>(n, -1), std::vector<int>(n, -1) };
   for (std::size_t i = 0; i < n; ++i)
@@ -50,18 +66,10 @@ SurfaceOfPixel assignSurfaces(const Cloud& cloud, const std::vector<Surface>& su
     if (!isFinite(cloud[i]))
       continue;
     const Eigen::Vector3f p = cloud[i].getVector3fMap();
-    float best = max_height;
     for (std::size_t s = 0; s < surfaces.size(); ++s)
-    {
-      const float h = surfaces[s].height(p);
-      if (std::abs(h) <= border && surfaces[s].above(p, 0.f))
+      if (std::abs(surfaces[s].height(p)) <= border && surfaces[s].above(p, 0.f))
         surface_of.lies_on[i] = static_cast<int>(s);
-      else if (h > border && h < best && surfaces[s].above(p, border))
-      {
-        best = h;
-        surface_of.stands_on[i] = static_cast<int>(s);
-      }
-    }
+    surface_of.stands_on[i] = standsOn(p, surfaces, params);
   }
   return surface_of;
 }
@@ -287,12 +295,18 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   std::vector<std::vector<int>> pixels;
   for (Object& object : objects)
     pixels.push_back(std::move(object.indices));
-  std::vector<std::vector<int>> indices = projection.toInput(pixels, static_cast<float>(params_.distance_tol));
+  // Hidden points join objects where the grid's candidates lie: above a surface.
+  const auto above_surface = [&](int i) { return segmentation_steps::standsOn(cloud[i].getVector3fMap(), surfaces, params_) >= 0; };
+  std::vector<std::vector<int>> indices =
+      projection.toInput(pixels, static_cast<float>(params_.distance_tol), above_surface);
   std::vector<Object> kept;
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (static_cast<int>(indices[k].size()) >= min_points)
     {
+      const bool hidden_joined = indices[k].size() > pixels[k].size();
       objects[k].indices = std::move(indices[k]);
+      if (hidden_joined)
+        segmentation_steps::refitBox(cloud, surfaces, objects[k]);
       kept.push_back(std::move(objects[k]));
     }
   return kept;

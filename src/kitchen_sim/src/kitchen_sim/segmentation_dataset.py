@@ -15,6 +15,12 @@ transform: the dominant plane is then the table's, as in mOSD. An object gets it
 where the camera sees it by the ground truth's rule (ground_truth.py: 20 % of it and
 15 pixels unoccluded); an object hidden more is left unlabelled, as mOSD's annotators
 would not see it either.
+
+With ``--merged`` each seed's views are also written as one cloud: every camera's cropped
+points moved to the world frame (the cameras' true poses) and concatenated, unorganized,
+in ``OUT/merged/``. An object seen by any camera is labelled on all its points, and its
+centre is given in the world frame. That is the cloud a user who merged calibrated
+cameras hands the segmentation: the objects seen from three sides.
 """
 import argparse
 import json
@@ -83,6 +89,45 @@ def write_scene(out, stem, sim, camera, frame):
     return len(objects)
 
 
+def merged_scene(sim, frame):
+    """(points (n, 3) world, bgr (n, 3), labels (n,), [object record]) of every camera's cropped view together."""
+    seen = {obj.label: obj for obj in frame.truth.objects if obj.cameras}
+    points, colours, labels = [], [], []
+    for camera in sim.cameras:
+        view = frame.views[camera.name]
+        cropped = crop_to_table(sim.kitchen, camera, view.points)
+        valid = np.isfinite(cropped[..., 2])
+        label = np.zeros(np.count_nonzero(valid), np.uint32)
+        ids = view.label[valid]
+        label[ids == TABLE] = TABLE_LABEL
+        for obj_label in np.intersect1d(np.unique(ids), list(seen)):
+            label[ids == obj_label] = object_label(obj_label + 1)
+        points.append(camera.optical_pose.apply(cropped[valid]))
+        colours.append(view.bgr[valid])
+        labels.append(label)
+    labels = np.concatenate(labels)
+    objects = []
+    for obj in seen.values():
+        count = int(np.count_nonzero(labels == object_label(obj.label + 1)))
+        if count:   # not an object on a shelf, outside the crop
+            objects.append({'id': int(obj.label + 1), 'name': obj.name, 'category': obj.category,
+                            'centre': [round(float(v), 5) for v in obj.pose.t],
+                            'size': [round(float(v), 4) for v in obj.size], 'points': count,
+                            'cameras': sorted(obj.cameras)})
+    return np.concatenate(points), np.concatenate(colours), labels, objects
+
+
+def write_merged_scene(out, stem, sim, frame):
+    """Writes stem.pcd (unorganized, world frame) and stem.json of a seed's views merged; returns the objects labelled."""
+    points, bgr, labels, objects = merged_scene(sim, frame)
+    write_pcd(os.path.join(out, stem + '.pcd'), points[None], bgr[None], labels[None])
+    with open(os.path.join(out, stem + '.json'), 'w') as f:
+        json.dump({'generator': 'kitchen_sim make_segmentation_dataset --merged', 'seed': sim.seed, 'task': sim.task,
+                   'cameras': [camera.name for camera in sim.cameras], 'frame': 'world', 'objects': objects},
+                  f, indent=1)
+    return len(objects)
+
+
 def parse_count_range(text):
     """'12-16' (both included) or '14' -> (low, high)."""
     try:
@@ -95,9 +140,12 @@ def parse_count_range(text):
     return low, high
 
 
-def make_dataset(out, seeds, task='clutter', counts=(12, 16), clean=False, camera_count=None, log=print):
-    """Renders each seed's scene once and writes every camera view; returns (scenes, objects labelled)."""
+def make_dataset(out, seeds, task='clutter', counts=(12, 16), clean=False, camera_count=None, merged=False, log=print):
+    """Renders each seed's scene once and writes every camera view (and with `merged` the views
+    together in out/merged); returns (scenes, objects labelled) of the camera views."""
     os.makedirs(out, exist_ok=True)
+    if merged:
+        os.makedirs(os.path.join(out, 'merged'), exist_ok=True)
     scenes = labelled = 0
     for seed in seeds:
         objects = None
@@ -108,6 +156,8 @@ def make_dataset(out, seeds, task='clutter', counts=(12, 16), clean=False, camer
         for camera in sim.cameras:
             labelled += write_scene(out, '%s_seed%05d_%s' % (task, seed, camera.name), sim, camera, frame)
             scenes += 1
+        if merged:
+            write_merged_scene(os.path.join(out, 'merged'), '%s_seed%05d_merged' % (task, seed), sim, frame)
         log('seed %d: %s objects on the table, %d scenes so far' % (seed, objects or 'all', scenes))
     return scenes, labelled
 
@@ -120,10 +170,12 @@ def main(argv=None):
                         help='clutter: objects per scene, N or LOW-HIGH drawn per seed (default 12-16)')
     parser.add_argument('--cameras', type=int, default=None, help='use only the first N cameras')
     parser.add_argument('--clean', action='store_true', help='no sensor noise')
+    parser.add_argument('--merged', action='store_true',
+                        help='also write each seed\'s views merged in the world frame, unorganized, in OUT/merged')
     args = parser.parse_args(argv)
     try:
         scenes, labelled = make_dataset(args.out, args.seeds, args.task, args.objects, args.clean, args.cameras,
-                                        log=lambda message: print('make_segmentation_dataset: ' + message, flush=True))
+                                        args.merged, log=lambda message: print('make_segmentation_dataset: ' + message, flush=True))
     except (ConfigError, OSError) as error:
         parser.exit(2, 'make_segmentation_dataset: %s\n' % error)
     print('make_segmentation_dataset: %d scenes, %d labelled objects in %s' % (scenes, labelled, args.out))

@@ -1,0 +1,13 @@
+# kitchen_perception parameters for the merged clouds of make_segmentation_dataset --merged,
+# for `evaluate_segmentation --mosd OUT/merged --params THIS`: those of segmentation_views.yaml,
+# and the world frame's up axis (the merged cloud lies in the world frame, z up, REP 103),
+# which also tells the segmentation to lay the cloud out on a camera above the table.
+plane_segmentation:
+  distance_tolerance: 0.012
+  up_x: 0.0
+  up_y: 0.0
+  up_z: 1.0
+object_segmentation:
+  surface_border: 0.012
+  min_points: 60      # objects are 10-45 px wide at 2 m
+  colour_edge: 0.06   # the seams of touching objects
