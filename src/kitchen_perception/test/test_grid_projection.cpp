@@ -101,8 +101,8 @@ TEST(GridProjection, AHiddenPointJoinsTheSetOfTheNearPointInFrontOfIt)
 TEST(GridProjection, HiddenPointsJoinTheSetInFrontOfThemThroughTheirNeighbours)
 {
   // A 12 x 12 lattice 1 m away; behind pixel (4, 4) a chain of points 5 mm
-  // apart reaching 30 mm back (a side behind a top), one point behind (5, 4)
-  // and one behind (6, 4).
+  // apart reaching 30 mm back (a side behind a top), one point behind (5, 4),
+  // one behind (6, 4) and one behind (8, 4).
   Cloud cloud;
   for (int v = 0; v < 12; ++v)
     for (int u = 0; u < 12; ++u)
@@ -112,20 +112,27 @@ TEST(GridProjection, HiddenPointsJoinTheSetInFrontOfThemThroughTheirNeighbours)
     behind(4, 4, 1.f + 0.005f * k);  // input indices 144..149
   behind(5, 4, 1.003f);              // 150
   behind(6, 4, 1.003f);              // 151
+  behind(8, 4, 1.003f);              // 152
   const GridProjection projection(cloud, fitPinhole(cloud, Eigen::Isometry3f::Identity()));
   const std::vector<std::vector<int>> sets = projection.toInput({ { 52 }, { 53 } }, 0.016f);
   // The whole chain, beyond the tolerance from the pixel's own point; the
   // point behind (5, 4) joins the set of its own pixel, not the nearer chain;
-  // the one behind (6, 4), a pixel of no set, none.
+  // the one behind (6, 4), on that set's rim, joins it too; the one behind
+  // (8, 4), three pixels from any set, none.
   EXPECT_EQ(sets[0], (std::vector<int>{ 52, 144, 145, 146, 147, 148, 149 }));
-  EXPECT_EQ(sets[1], (std::vector<int>{ 53, 150 }));
+  EXPECT_EQ(sets[1], (std::vector<int>{ 53, 150, 151 }));
+  // Between two sets a pixel of no set is on neither's rim: (5, 4) between (4, 4) and (6, 4).
+  const std::vector<std::vector<int>> apart = projection.toInput({ { 52 }, { 54 } }, 0.016f);
+  EXPECT_EQ(apart[0], (std::vector<int>{ 52, 144, 145, 146, 147, 148, 149 }));
+  EXPECT_EQ(apart[1], (std::vector<int>{ 54, 151 }));
   // Only the points may_join accepts; the chain goes on past a refused one
-  // within the tolerance (10 mm), not past three (20 mm).
+  // within the tolerance (10 mm), not past three (20 mm). Alone, the set's rim
+  // reaches (6, 4).
   const auto refusing = [&](int first, int last) {
     return projection.toInput({ { 52 } }, 0.016f, [=](int i) { return i < first || i > last; })[0];
   };
-  EXPECT_EQ(refusing(146, 146), (std::vector<int>{ 52, 144, 145, 147, 148, 149 }));
-  EXPECT_EQ(refusing(146, 148), (std::vector<int>{ 52, 144, 145 }));
+  EXPECT_EQ(refusing(146, 146), (std::vector<int>{ 52, 144, 145, 147, 148, 149, 150, 151 }));
+  EXPECT_EQ(refusing(146, 148), (std::vector<int>{ 52, 144, 145, 150, 151 }));
 }
 
 TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)

@@ -87,12 +87,14 @@ public:
   double heldFraction() const { return static_cast<double>(held_) / static_cast<double>(held_ + hidden_.size()); }
 
   /// Each set of grid pixels as input indices, sorted. The hidden points join
-  /// them layer by layer: a hidden point joins the set of the nearest point that
-  /// joined in the layer before (the sets' own pixels first) among its pixel and
-  /// the 8 around it, if that point is within `tolerance` times its range from
-  /// the camera. So the sides of an object that a merged cloud holds behind its
-  /// top join it, as far as they are connected. Only the hidden points
-  /// `may_join` accepts (all without it) join.
+  /// them layer by layer: a hidden point behind one of a set's pixels or its rim
+  /// (the pixels of no set within 2 of its own and of no other set's, which the
+  /// grid's outlier removal may have dropped) joins it if it lies within
+  /// `tolerance` times its range from the camera of the nearest point that
+  /// joined in the layer before (the set's own pixels first) on its pixel or the
+  /// 8 around it. So the sides of an object that a merged cloud holds behind
+  /// its top join it as far as they are connected, never through another
+  /// set's pixels. Only the hidden points `may_join` accepts (all without it) join.
   std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance,
                                         const std::function<bool(int)>& may_join = {}) const;
 

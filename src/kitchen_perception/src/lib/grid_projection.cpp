@@ -90,6 +90,41 @@ float densityFocalLength(const Rays& rays)
   return static_cast<float>(std::sqrt(0.5 * static_cast<double>(rays.a.size()) / area));
 }
 
+
+/// How far (pixels) the grid's outlier removal can eat into an object's
+/// border: a pixel needs neighbours within the 5x5 window around it.
+constexpr int kRimPixels = 2;
+
+/// `set_of` (per pixel, its set or -1) with each object's rim: a pixel of no
+/// set next to one set's pixels and no other's becomes that set's, kRimPixels
+/// times over; pixels between two sets stay in none (-2 while growing).
+std::vector<int> withRims(std::vector<int> set_of, int width, int height)
+{
+  for (int round = 0; round < kRimPixels; ++round)
+  {
+    std::vector<int> grown = set_of;
+    for (int v = 0; v < height; ++v)
+      for (int u = 0; u < width; ++u)
+      {
+        const std::size_t c = static_cast<std::size_t>(v * width + u);
+        if (set_of[c] != -1)
+          continue;
+        int owner = -1;
+        for (int vv = std::max(0, v - 1); vv <= std::min(height - 1, v + 1); ++vv)
+          for (int uu = std::max(0, u - 1); uu <= std::min(width - 1, u + 1); ++uu)
+          {
+            const int o = set_of[static_cast<std::size_t>(vv * width + uu)];
+            if (o == -2 || (o >= 0 && owner >= 0 && o != owner))
+              owner = -2;
+            else if (o >= 0 && owner == -1)
+              owner = o;
+          }
+        grown[c] = owner;
+      }
+    set_of.swap(grown);
+  }
+  return set_of;
+}
 }  // namespace
 
 Eigen::Isometry3f PinholeCamera::lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
@@ -291,9 +326,11 @@ std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vec
       sets[s].push_back(input_index_[static_cast<std::size_t>(pixel)]);
       front.push_back({ 0.f, input_index_[static_cast<std::size_t>(pixel)], pixel, static_cast<int>(s) });
     }
-  std::unordered_map<int, Joined> nearest;  // free input index -> how it joins
   const int width = camera_.width, height = camera_.height;
-  while (!front.empty())
+  if (!grouped.empty())  // else nothing to join: a cloud on its own camera's grid
+    set_of = withRims(std::move(set_of), width, height);
+  std::unordered_map<int, Joined> nearest;  // free input index -> how it joins
+  while (!front.empty() && !grouped.empty())
   {
     nearest.clear();
     for (const Joined& m : front)
@@ -303,7 +340,7 @@ std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vec
       for (int vv = std::max(0, v - 1); vv <= std::min(height - 1, v + 1); ++vv)
         for (int uu = std::max(0, u - 1); uu <= std::min(width - 1, u + 1); ++uu)
         {
-          // Only the points behind the set's own pixels: its far side.
+          // Only the points behind the set's own pixels or its rim: its far side.
           const int j = vv * width + uu;
           if (set_of[static_cast<std::size_t>(j)] != m.set)
             continue;
