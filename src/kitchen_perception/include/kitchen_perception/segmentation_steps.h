@@ -308,9 +308,11 @@ OrientedBox topTrimmedBox(const Cloud& cloud, const std::vector<int>& indices, c
 
 /// An object's box and centroid again from all its points `object.indices` of
 /// `cloud` (an unorganized cloud's, with the points its grid hid: the sides of
-/// an object that a merged cloud holds), the bottom no higher than before (the
-/// grid's rules put it on the surface where the object reaches down or is hidden).
-void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, Object& object);
+/// an object that a merged cloud holds). The bottom is on the surface where the
+/// grid's rules put it there or the points now reach down to it (within twice
+/// `surface_border`), else no higher than before.
+void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, const ObjectSegmentationParams& params,
+              Object& object);
 
 /// Whether segment `id`'s bottom (its points up to 3 cm above `bottom`, the
 /// height of its box's bottom) is hidden behind a nearer occluder: the pixels

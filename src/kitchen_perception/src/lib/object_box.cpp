@@ -15,6 +15,19 @@ constexpr float kBottomBand = 0.03f;  ///< m, an object's lower edge: points thi
 constexpr float kOccluderJump = 0.004f;
 /// m, an object's top: the median height of its points this far below its highest one
 constexpr float kTopBand = 0.015f;
+
+float bottomOf(const OrientedBox& box, const Surface& surface)
+{
+  return surface.height(box.center) - 0.5f * box.dimensions.z();
+}
+
+/// Moves the box's bottom down to `height` above the surface, its top where it is.
+void lowerBottom(OrientedBox& box, const Surface& surface, float height)
+{
+  const float drop = bottomOf(box, surface) - height;
+  box.center -= 0.5f * drop * surface.normal();
+  box.dimensions.z() += drop;
+}
 }  // namespace
 
 float topOvershoot(std::vector<float> heights)
@@ -76,17 +89,18 @@ OrientedBox topTrimmedBox(const Cloud& cloud, const std::vector<int>& indices, c
   return box;
 }
 
-void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, Object& object)
+void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, const ObjectSegmentationParams& params,
+              Object& object)
 {
   const Surface& surface = surfaces[object.surface_index];
-  const float grid_bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
+  const float grid_bottom = bottomOf(object.box, surface);
   object.box = topTrimmedBox(cloud, object.indices, surface);
-  const float bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
-  if (grid_bottom < bottom)
-  {
-    object.box.center -= 0.5f * (bottom - grid_bottom) * surface.normal();
-    object.box.dimensions.z() += bottom - grid_bottom;
-  }
+  const float bottom = bottomOf(object.box, surface);
+  // Standing on the surface by the grid's rules, or reaching down to it with the points it hid.
+  if (grid_bottom < 1e-4f || bottom < 2.f * static_cast<float>(params.surface_border))
+    lowerBottom(object.box, surface, 0.f);
+  else if (grid_bottom < bottom)
+    lowerBottom(object.box, surface, grid_bottom);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i : object.indices)
     sum += cloud[i].getVector3fMap().cast<double>();
@@ -115,13 +129,10 @@ Object describeObject(int width, int height, const Cloud& cloud, const std::vect
   // stands on the surface, so its box does too. So does an object whose
   // lower part an occluder in front hides: the box of its visible part alone
   // would float above the surface.
-  const float bottom = surface.height(object.box.center) - 0.5f * object.box.dimensions.z();
+  const float bottom = bottomOf(object.box, surface);
   if (bottom < 2.f * static_cast<float>(params.surface_border) ||
       bottomHidden(width, height, cloud, segments, id, surface, bottom, viewpoint, focal))
-  {
-    object.box.center -= 0.5f * bottom * surface.normal();
-    object.box.dimensions.z() += bottom;
-  }
+    lowerBottom(object.box, surface, 0.f);
   return object;
 }
 

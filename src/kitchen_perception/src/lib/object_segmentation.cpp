@@ -306,7 +306,7 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
       const bool hidden_joined = indices[k].size() > pixels[k].size();
       objects[k].indices = std::move(indices[k]);
       if (hidden_joined)
-        segmentation_steps::refitBox(cloud, surfaces, objects[k]);
+        segmentation_steps::refitBox(cloud, surfaces, params_, objects[k]);
       kept.push_back(std::move(objects[k]));
     }
   return kept;
