@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <unordered_map>
 #include <string>
+#include <unordered_map>
 
 namespace kitchen_perception
 {
@@ -89,7 +89,6 @@ float densityFocalLength(const Rays& rays)
   const double area = cell * cell * static_cast<double>(std::count(occupied.begin(), occupied.end(), 1));
   return static_cast<float>(std::sqrt(0.5 * static_cast<double>(rays.a.size()) / area));
 }
-
 
 /// How far (pixels) the grid's outlier removal can eat into an object's
 /// border: a pixel needs neighbours within the 5x5 window around it.

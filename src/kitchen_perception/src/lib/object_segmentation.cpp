@@ -296,7 +296,9 @@ std::vector<Object> ObjectSegmentation::segment(const Cloud& cloud, const std::v
   for (Object& object : objects)
     pixels.push_back(std::move(object.indices));
   // Hidden points join objects where the grid's candidates lie: above a surface.
-  const auto above_surface = [&](int i) { return segmentation_steps::standsOn(cloud[i].getVector3fMap(), surfaces, params_) >= 0; };
+  const auto above_surface = [&](int i) {
+    return segmentation_steps::standsOn(cloud[i].getVector3fMap(), surfaces, params_) >= 0;
+  };
   std::vector<std::vector<int>> indices =
       projection.toInput(pixels, static_cast<float>(params_.distance_tol), above_surface);
   std::vector<Object> kept;

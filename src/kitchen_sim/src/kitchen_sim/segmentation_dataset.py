@@ -118,7 +118,8 @@ def merged_scene(sim, frame):
 
 
 def write_merged_scene(out, stem, sim, frame):
-    """Writes stem.pcd (unorganized, world frame) and stem.json of a seed's views merged; returns the objects labelled."""
+    """Writes stem.pcd (unorganized, world frame) and stem.json of a seed's views merged; returns the
+    number of objects labelled."""
     points, bgr, labels, objects = merged_scene(sim, frame)
     write_pcd(os.path.join(out, stem + '.pcd'), points[None], bgr[None], labels[None])
     with open(os.path.join(out, stem + '.json'), 'w') as f:
@@ -174,8 +175,9 @@ def main(argv=None):
                         help='also write each seed\'s views merged in the world frame, unorganized, in OUT/merged')
     args = parser.parse_args(argv)
     try:
-        scenes, labelled = make_dataset(args.out, args.seeds, args.task, args.objects, args.clean, args.cameras,
-                                        args.merged, log=lambda message: print('make_segmentation_dataset: ' + message, flush=True))
+        scenes, labelled = make_dataset(
+            args.out, args.seeds, args.task, args.objects, args.clean, args.cameras, args.merged,
+            log=lambda message: print('make_segmentation_dataset: ' + message, flush=True))
     except (ConfigError, OSError) as error:
         parser.exit(2, 'make_segmentation_dataset: %s\n' % error)
     print('make_segmentation_dataset: %d scenes, %d labelled objects in %s' % (scenes, labelled, args.out))
