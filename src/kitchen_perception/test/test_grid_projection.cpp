@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -97,6 +98,43 @@ TEST(GridProjection, AHiddenPointJoinsTheSetOfTheNearPointInFrontOfIt)
   EXPECT_EQ(projection.toInput({ { 52 } }, 0.001f)[0], (std::vector<int>{ 52 }));
 }
 
+TEST(GridProjection, HiddenPointsJoinTheSetInFrontOfThemThroughTheirNeighbours)
+{
+  // A 12 x 12 lattice 1 m away; behind pixel (4, 4) a chain of points 5 mm
+  // apart reaching 30 mm back (a side behind a top), one point behind (5, 4),
+  // one behind (6, 4) and one behind (8, 4).
+  Cloud cloud;
+  for (int v = 0; v < 12; ++v)
+    for (int u = 0; u < 12; ++u)
+      cloud.push_back(PointT(0.002f * u, 0.002f * v, 1.f));
+  const auto behind = [&](int u, int v, float z) { cloud.push_back(PointT(0.002f * u * z, 0.002f * v * z, z)); };
+  for (int k = 1; k <= 6; ++k)
+    behind(4, 4, 1.f + 0.005f * k);  // input indices 144..149
+  behind(5, 4, 1.003f);              // 150
+  behind(6, 4, 1.003f);              // 151
+  behind(8, 4, 1.003f);              // 152
+  const GridProjection projection(cloud, fitPinhole(cloud, Eigen::Isometry3f::Identity()));
+  const std::vector<std::vector<int>> sets = projection.toInput({ { 52 }, { 53 } }, 0.016f);
+  // The whole chain, beyond the tolerance from the pixel's own point; the
+  // point behind (5, 4) joins the set of its own pixel, not the nearer chain;
+  // the one behind (6, 4), on that set's rim, joins it too; the one behind
+  // (8, 4), three pixels from any set, none.
+  EXPECT_EQ(sets[0], (std::vector<int>{ 52, 144, 145, 146, 147, 148, 149 }));
+  EXPECT_EQ(sets[1], (std::vector<int>{ 53, 150, 151 }));
+  // Between two sets a pixel of no set is on neither's rim: (5, 4) between (4, 4) and (6, 4).
+  const std::vector<std::vector<int>> apart = projection.toInput({ { 52 }, { 54 } }, 0.016f);
+  EXPECT_EQ(apart[0], (std::vector<int>{ 52, 144, 145, 146, 147, 148, 149 }));
+  EXPECT_EQ(apart[1], (std::vector<int>{ 54, 151 }));
+  // Only the points may_join accepts; the chain goes on past a refused one
+  // within the tolerance (10 mm), not past three (20 mm). Alone, the set's rim
+  // reaches (6, 4).
+  const auto refusing = [&](int first, int last) {
+    return projection.toInput({ { 52 } }, 0.016f, [=](int i) { return i < first || i > last; })[0];
+  };
+  EXPECT_EQ(refusing(146, 146), (std::vector<int>{ 52, 144, 145, 147, 148, 149, 150, 151 }));
+  EXPECT_EQ(refusing(146, 148), (std::vector<int>{ 52, 144, 145, 150, 151 }));
+}
+
 TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)
 {
   const SyntheticScene scene = threeObjects();
@@ -105,6 +143,30 @@ TEST(ViewpointOf, IsTheOriginForASensorFrameAndAboveAWorldFramesTable)
   EXPECT_TRUE(viewpointOf(*in_camera).isZero());
   const Eigen::Vector3f eye = viewpointOf(*test::toWorld(*in_camera, camera));
   EXPECT_GT(eye.z(), scene.tableTop() + 0.3f);
+}
+
+TEST(InImage, HoldsForTheCameraACloudWasTakenByNotForAWiderOne)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera taken_by = test::tableCamera(scene);
+  const Flattened flat(*scene.render(taken_by, test::kNoise));
+  const PinholeCamera camera = fitPinhole(*flat.cloud, Eigen::Isometry3f::Identity());
+  EXPECT_TRUE(inImage(*flat.cloud, camera));
+  // The same cloud beside the points of a second camera turned 90 degrees: a merged cloud.
+  Cloud merged = *flat.cloud;
+  const Eigen::Isometry3f turned(Eigen::AngleAxisf(static_cast<float>(M_PI) / 2.f, Eigen::Vector3f::UnitY()));
+  for (const PointT& p : flat.cloud->points)
+  {
+    PointT q = p;
+    q.getVector3fMap() = turned * p.getVector3fMap();
+    merged.push_back(q);
+  }
+  EXPECT_FALSE(inImage(merged, camera));
+  // A camera moved sideways by half its field of view sees too few of them.
+  PinholeCamera shifted = camera;
+  shifted.cx -= 0.5f * static_cast<float>(camera.width);
+  EXPECT_FALSE(inImage(*flat.cloud, shifted));
+  EXPECT_FALSE(inImage(Cloud(), camera));
 }
 
 /// The best fraction of `object` (organized pixel indices) covered by one of
@@ -243,5 +305,45 @@ TEST(UnorganizedSegmentation, FindsTheObjectsOfASparseVoxelizedCloud)
   PipelineParams params;
   params.preprocessor.min_z = scene.tableTop() - 0.1;
   expectTheFourObjects(Pipeline(params).run(sparse).objects, sparse_labels);
+}
+
+// Two cameras on opposite sides of the table, their world-frame points merged
+// into one unorganized cloud with no pose: seen from straight above, the sides
+// behind each top join it, and the boxes span the objects' whole footprints.
+TEST(UnorganizedSegmentation, BoxesOfAMergedCloudSpanTheWholeObjects)
+{
+  const SyntheticScene scene = threeObjects();
+  const SyntheticCamera front = test::tableCamera(scene);
+  const SyntheticCamera back = SyntheticCamera::lookingAt(Eigen::Vector3f(0.9f, 0.5f, scene.tableTop() + 0.8f),
+                                                          Eigen::Vector3f(0.f, 0.f, scene.tableTop()));
+  Cloud::Ptr merged(new Cloud);
+  std::vector<int> merged_labels;
+  for (const SyntheticCamera& camera : { front, back })
+  {
+    std::vector<int> labels;
+    const Cloud::Ptr world = test::toWorld(*scene.render(camera, test::kNoise, 7, &labels), camera);
+    for (std::size_t i = 0; i < world->size(); ++i)
+      if (isFinite((*world)[i]))
+      {
+        merged->push_back((*world)[i]);
+        merged_labels.push_back(labels[i]);
+      }
+  }
+  PipelineParams params;
+  params.preprocessor.min_z = scene.tableTop() - 0.1;
+  const std::vector<Object> objects = Pipeline(params).run(merged).objects;
+  expectTheFourObjects(objects, merged_labels);
+  std::vector<Eigen::Vector3f> centres;
+  for (const SyntheticBox& box : scene.boxes)
+    centres.push_back(box.center);
+  for (const SyntheticCylinder& cylinder : scene.cylinders)
+    centres.push_back(cylinder.base + Eigen::Vector3f(0.f, 0.f, 0.5f * cylinder.height));
+  for (const Eigen::Vector3f& centre : centres)
+  {
+    float nearest = std::numeric_limits<float>::max();
+    for (const Object& o : objects)
+      nearest = std::min(nearest, (o.box.center - centre).norm());
+    EXPECT_LT(nearest, 0.01f) << "object at " << centre.transpose();
+  }
 }
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "kitchen_perception/types.h"
 
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -29,16 +30,22 @@ struct PinholeCamera
 /// within 60 degrees of its optical axis, as a depth camera's do.
 bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose);
 
+/// Whether 95 % of the cloud's finite points fall inside `camera`'s image, as
+/// a cloud taken by it does (cropped, NaNs removed); a cloud merged from
+/// several cameras does not.
+bool inImage(const Cloud& cloud, const PinholeCamera& camera);
+
 /// Where an unorganized cloud is seen from when no sensor pose is known: the
 /// origin for a cloud in its sensor's frame (seenFrom the origin), else
 /// viewpointAbove with z up (a world frame, REP 103).
 Eigen::Vector3f viewpointOf(const Cloud& cloud);
 
-/// A viewpoint for a cloud in a world frame whose up axis is `up`: 1.2 m from
-/// the points' median, 60 degrees above the horizon, on the -y side of frameWithUp(up).
-/// A merged or reconstructed scene has no single sensor; from there a table's
-/// top and the objects' fronts are in view, at the range of a Kinect over a
-/// table, for which the segmentation's tolerances are set.
+/// A viewpoint for a cloud in a world frame whose up axis is `up`: 1.2 m
+/// straight above the points' median. A merged or reconstructed scene has no
+/// single sensor; from straight above no object standing on the surface hides
+/// another, every top is in view, and the sides the cloud holds lie behind the
+/// tops they belong to (GridProjection::toInput joins them), at the range of a
+/// Kinect over a table, for which the segmentation's tolerances are set.
 Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up);
 
 /// The pose of the camera an unorganized cloud is projected through: the
@@ -79,12 +86,26 @@ public:
   /// The fraction of the finite input points the grid holds (the others are hidden).
   double heldFraction() const { return static_cast<double>(held_) / static_cast<double>(held_ + hidden_.size()); }
 
-  /// Each set of grid pixels as input indices, sorted. A hidden point joins the
-  /// set holding the nearest point among its pixel and the 8 around it, if
-  /// that point is within `tolerance` times its range from the camera.
-  std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance) const;
+  /// Each set of grid pixels as input indices, sorted. The hidden points join
+  /// them layer by layer: a hidden point behind one of a set's pixels or its rim
+  /// (the pixels of no set within 2 of its own and of no other set's, which the
+  /// grid's outlier removal may have dropped) joins it if it lies within
+  /// `tolerance` times its range from the camera of the nearest point that
+  /// joined in the layer before (the set's own pixels first) on its pixel or the
+  /// 8 around it. So the sides of an object that a merged cloud holds behind
+  /// its top join it as far as they are connected, never through another
+  /// set's pixels. Only the hidden points `may_join` accepts (all without it) join.
+  std::vector<std::vector<int>> toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance,
+                                        const std::function<bool(int)>& may_join = {}) const;
 
 private:
+  /// A point joining a set: at `distance` from the point it joined through.
+  struct Joined
+  {
+    float distance;
+    int index, pixel, set;
+  };
+
   const Cloud& input_;
   PinholeCamera camera_;
   Cloud::Ptr grid_;

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
+#include <unordered_map>
 
 namespace kitchen_perception
 {
@@ -87,6 +89,41 @@ float densityFocalLength(const Rays& rays)
   const double area = cell * cell * static_cast<double>(std::count(occupied.begin(), occupied.end(), 1));
   return static_cast<float>(std::sqrt(0.5 * static_cast<double>(rays.a.size()) / area));
 }
+
+/// How far (pixels) the grid's outlier removal can eat into an object's
+/// border: a pixel needs neighbours within the 5x5 window around it.
+constexpr int kRimPixels = 2;
+
+/// `set_of` (per pixel, its set or -1) with each object's rim: a pixel of no
+/// set next to one set's pixels and no other's becomes that set's, kRimPixels
+/// times over; pixels between two sets stay in none (-2 while growing).
+std::vector<int> withRims(std::vector<int> set_of, int width, int height)
+{
+  for (int round = 0; round < kRimPixels; ++round)
+  {
+    std::vector<int> grown = set_of;
+    for (int v = 0; v < height; ++v)
+      for (int u = 0; u < width; ++u)
+      {
+        const std::size_t c = static_cast<std::size_t>(v * width + u);
+        if (set_of[c] != -1)
+          continue;
+        int owner = -1;
+        for (int vv = std::max(0, v - 1); vv <= std::min(height - 1, v + 1); ++vv)
+          for (int uu = std::max(0, u - 1); uu <= std::min(width - 1, u + 1); ++uu)
+          {
+            const int o = set_of[static_cast<std::size_t>(vv * width + uu)];
+            if (o == -2 || (o >= 0 && owner >= 0 && o != owner))
+              owner = -2;
+            else if (o >= 0 && owner == -1)
+              owner = o;
+          }
+        grown[c] = owner;
+      }
+    set_of.swap(grown);
+  }
+  return set_of;
+}
 }  // namespace
 
 Eigen::Isometry3f PinholeCamera::lookingAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
@@ -118,6 +155,21 @@ bool seenFrom(const Cloud& cloud, const Eigen::Isometry3f& pose)
   return finite > 0 && in_front >= 0.95 * static_cast<double>(finite);
 }
 
+bool inImage(const Cloud& cloud, const PinholeCamera& camera)
+{
+  const Eigen::Isometry3f camera_from_cloud = camera.pose.inverse();
+  std::size_t finite = 0, inside = 0;
+  for (const PointT& p : cloud.points)
+    if (isFinite(p))
+    {
+      ++finite;
+      const Eigen::Vector3f q = camera_from_cloud * p.getVector3fMap();
+      const float u = camera.fx * q.x() / q.z() + camera.cx, v = camera.fy * q.y() / q.z() + camera.cy;
+      inside += q.z() > 0.f && u > -0.5f && v > -0.5f && u < camera.width - 0.5f && v < camera.height - 0.5f;
+    }
+  return finite > 0 && inside >= 0.95 * static_cast<double>(finite);
+}
+
 Eigen::Vector3f viewpointOf(const Cloud& cloud)
 {
   if (seenFrom(cloud, Eigen::Isometry3f::Identity()))
@@ -143,9 +195,7 @@ Eigen::Vector3f viewpointAbove(const Cloud& cloud, const Eigen::Vector3f& up)
   // The tolerances grow with the range as a Kinect's noise does: a virtual
   // camera farther away than a real one at a table would loosen them.
   const float distance = 1.2f;
-  const float elevation = static_cast<float>(M_PI) / 3.f;
-  const Eigen::Matrix3f frame = frameWithUp(up.normalized());  // columns: x, y, up
-  return median + distance * (-std::cos(elevation) * frame.col(1) + std::sin(elevation) * frame.col(2));
+  return median + distance * up.normalized();
 }
 
 Eigen::Isometry3f projectionPose(const Cloud& cloud, const Eigen::Isometry3f& sensor_pose, const Eigen::Vector3f& up)
@@ -246,45 +296,76 @@ GridProjection::GridProjection(const Cloud& cloud, const PinholeCamera& camera)
   }
 }
 
-std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vector<int>>& pixel_sets,
-                                                      float tolerance) const
+std::vector<std::vector<int>> GridProjection::toInput(const std::vector<std::vector<int>>& pixel_sets, float tolerance,
+                                                      const std::function<bool(int)>& may_join) const
 {
-  std::vector<int> set_of(input_index_.size(), -1);
+  // The hidden points that may join, grouped by pixel; those still free are
+  // kept at the front of their pixel's group.
+  const std::size_t pixels = input_index_.size();
+  std::vector<int> group_start(pixels + 1, 0);
+  for (const auto& [i, pixel] : hidden_)
+    if (pixel >= 0 && (!may_join || may_join(i)))
+      ++group_start[static_cast<std::size_t>(pixel) + 1];
+  std::partial_sum(group_start.begin(), group_start.end(), group_start.begin());
+  std::vector<int> grouped(static_cast<std::size_t>(group_start.back()));
+  std::vector<int> free_end(group_start.begin(), group_start.end() - 1);
+  for (const auto& [i, pixel] : hidden_)
+    if (pixel >= 0 && (!may_join || may_join(i)))
+      grouped[static_cast<std::size_t>(free_end[static_cast<std::size_t>(pixel)]++)] = i;
+
   std::vector<std::vector<int>> sets(pixel_sets.size());
+  std::vector<int> set_of(pixels, -1);
+  for (std::size_t s = 0; s < pixel_sets.size(); ++s)
+    for (int pixel : pixel_sets[s])
+      set_of[static_cast<std::size_t>(pixel)] = static_cast<int>(s);
+  std::vector<Joined> front;  // the points that joined last: the sets' own pixels first
   for (std::size_t s = 0; s < pixel_sets.size(); ++s)
     for (int pixel : pixel_sets[s])
     {
-      set_of[pixel] = static_cast<int>(s);
-      sets[s].push_back(input_index_[pixel]);
+      sets[s].push_back(input_index_[static_cast<std::size_t>(pixel)]);
+      front.push_back({ 0.f, input_index_[static_cast<std::size_t>(pixel)], pixel, static_cast<int>(s) });
     }
   const int width = camera_.width, height = camera_.height;
-  for (const auto& [i, pixel] : hidden_)
+  if (!grouped.empty())  // else nothing to join: a cloud on its own camera's grid
+    set_of = withRims(std::move(set_of), width, height);
+  std::unordered_map<int, Joined> nearest;  // free input index -> how it joins
+  while (!front.empty() && !grouped.empty())
   {
-    if (pixel < 0)
-      continue;
-    const Eigen::Vector3f p = input_[i].getVector3fMap();
-    const float range = (p - camera_.pose.translation()).norm();
-    float best = tolerance * range;
-    int best_set = -1;
-    const int u = pixel % width, v = pixel / width;
-    for (int dv = -1; dv <= 1; ++dv)
-      for (int du = -1; du <= 1; ++du)
-      {
-        const int uu = u + du, vv = v + dv;
-        if (uu < 0 || vv < 0 || uu >= width || vv >= height)
-          continue;
-        const int j = vv * width + uu;
-        if (set_of[j] < 0)
-          continue;
-        const float distance = ((*grid_)[j].getVector3fMap() - p).norm();
-        if (distance < best)
+    nearest.clear();
+    for (const Joined& m : front)
+    {
+      const Eigen::Vector3f p = input_[m.index].getVector3fMap();
+      const int u = m.pixel % width, v = m.pixel / width;
+      for (int vv = std::max(0, v - 1); vv <= std::min(height - 1, v + 1); ++vv)
+        for (int uu = std::max(0, u - 1); uu <= std::min(width - 1, u + 1); ++uu)
         {
-          best = distance;
-          best_set = set_of[j];
+          // Only the points behind the set's own pixels or its rim: its far side.
+          const int j = vv * width + uu;
+          if (set_of[static_cast<std::size_t>(j)] != m.set)
+            continue;
+          for (int k = group_start[static_cast<std::size_t>(j)]; k < free_end[static_cast<std::size_t>(j)]; ++k)
+          {
+            const int i = grouped[static_cast<std::size_t>(k)];
+            const Eigen::Vector3f q = input_[i].getVector3fMap();
+            const float distance = (q - p).norm();
+            if (distance >= tolerance * (q - camera_.pose.translation()).norm())
+              continue;
+            const auto [entry, added] = nearest.try_emplace(i, Joined{ distance, i, j, m.set });
+            if (!added && distance < entry->second.distance)
+              entry->second = { distance, i, j, m.set };
+          }
         }
-      }
-    if (best_set >= 0)
-      sets[best_set].push_back(i);
+    }
+    front.clear();
+    for (const auto& [i, joined] : nearest)
+    {
+      sets[static_cast<std::size_t>(joined.set)].push_back(i);
+      front.push_back(joined);
+      // No longer free: behind its pixel's free points.
+      const std::size_t pixel = static_cast<std::size_t>(joined.pixel);
+      const auto at = std::find(grouped.begin() + group_start[pixel], grouped.begin() + free_end[pixel], i);
+      std::iter_swap(at, grouped.begin() + --free_end[pixel]);
+    }
   }
   for (std::vector<int>& set : sets)
     std::sort(set.begin(), set.end());
