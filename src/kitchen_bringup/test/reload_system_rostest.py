@@ -42,12 +42,11 @@ class ReloadSystemTest(unittest.TestCase):
         return os.path.join(self.work, 'models')
 
     def tea_graphs(self):
-        """Coffee, cereals, cacao and tea: the example breakfast kitchen's master sequences (20
-        validation sequences per action, not 100: a fifth of the CPU while the cameras calibrate)."""
+        """Coffee, cereals, cacao and tea: the example breakfast kitchen's master sequences."""
         out = os.path.join(self.work, 'graphs')
         master = os.path.join(rospkg.RosPack().get_path('kitchen_sim'), 'config', 'examples', 'breakfast_sequences.yaml')
-        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master,
-                        '--validation', '20', '--out', out], check=True, stdout=subprocess.DEVNULL, timeout=60)
+        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master, '--out', out],
+                       check=True, stdout=subprocess.DEVNULL, timeout=60)
         return out
 
     def named_frames_since(self, count):
