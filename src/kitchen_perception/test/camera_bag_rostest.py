@@ -11,6 +11,7 @@ simulator's true one.
 """
 import collections
 import math
+import statistics
 import sys
 import time
 import unittest
@@ -107,13 +108,16 @@ class ObjectsMatchGroundTruth(unittest.TestCase):
 
     def test_objects_come_at_the_bag_rate(self):
         """Every frame of the 2 Hz bag is processed once the ICP frames are over (wall clock, the
-        bag plays in real time)."""
+        bag plays in real time): as many frames a second on average, and no faster than the bag
+        between most two frames (frames held up by a busy machine arrive in a burst after it)."""
         self.wait_for_frames()
         arrivals = self.arrivals[SKIP_FRAMES:]
         rate = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0])
-        print('%s: %.2f object frames/s' % (self.camera, rate), file=sys.stderr)
+        typical_rate = 1.0 / statistics.median(b - a for a, b in zip(arrivals, arrivals[1:]))
+        print('%s: %.2f object frames/s (median interval: %.2f/s)' % (self.camera, rate, typical_rate),
+              file=sys.stderr)
         self.assertGreaterEqual(rate, BAG_RATE_HZ - 0.6)
-        self.assertLessEqual(rate, BAG_RATE_HZ + 0.6)
+        self.assertLessEqual(typical_rate, BAG_RATE_HZ + 0.6)
 
     def test_calibration_matches_true_pose(self):
         """The registered camera frame on tf against the true one: world <- camN_true_link <- optical."""
