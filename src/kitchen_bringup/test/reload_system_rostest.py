@@ -21,6 +21,8 @@ from std_srvs.srv import Trigger
 CAMERAS = ('cam1', 'cam2', 'cam3')
 METHOD = 'improved_reject'  # kitchen.launch's recognition_method
 FRAME_PERIOD_S = 1.0  # of the committed bag's cameras
+WALL_PERIOD_S = FRAME_PERIOD_S / 2.0  # reload_system.test plays the bag at twice its speed
+STEADY_FRAMES = 4
 
 
 class ReloadSystemTest(unittest.TestCase):
@@ -42,12 +44,31 @@ class ReloadSystemTest(unittest.TestCase):
         return os.path.join(self.work, 'models')
 
     def tea_graphs(self):
-        """Coffee, cereals, cacao and tea: the example breakfast kitchen's master sequences."""
+        """Coffee, cereals, cacao and tea: the example breakfast kitchen's master sequences (20
+        validation sequences per action, not 100: it runs while the cameras start, which leave
+        it a fraction of the two cores)."""
         out = os.path.join(self.work, 'graphs')
         master = os.path.join(rospkg.RosPack().get_path('kitchen_sim'), 'config', 'examples', 'breakfast_sequences.yaml')
-        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master, '--out', out],
-                       check=True, stdout=subprocess.DEVNULL, timeout=60)
+        subprocess.run(['rosrun', 'a2sn', 'a2sn', '--no-progress', 'build', '--master-sequences', master,
+                        '--validation', '20', '--out', out], check=True, stdout=subprocess.DEVNULL, timeout=60)
         return out
+
+    def looped(self):
+        """The bag has begun its second pass (a stamp went back): what the loop costs (the clock
+        jumps back, tf is cleared) is then behind, and a pass (31 s) is ahead of the reloads."""
+        stamps = [stamp for _, stamp, _ in self.objects.since(0)]
+        return any(b < a for a, b in zip(stamps, stamps[1:]))
+
+    def steady(self):
+        """The last STEADY_FRAMES of /kitchen/objects came one bag frame apart, each half a second
+        of wall time after the other (the bag's rate): the system has started and caught up. A
+        reload is measured in a running system, not against its start's stalls and catch-up bursts."""
+        last = self.objects.since(max(0, len(self.objects) - STEADY_FRAMES))
+        if len(last) < STEADY_FRAMES:
+            return False
+        steps = [(b[0] - a[0], b[1] - a[1]) for a, b in zip(last, last[1:])]
+        return all(0.5 * WALL_PERIOD_S < wall < 1.5 * WALL_PERIOD_S and stamp < 1.5 * FRAME_PERIOD_S
+                   for wall, stamp in steps)
 
     def named_frames_since(self, count):
         """The /kitchen/objects since the count-th in which an object has a name."""
@@ -57,6 +78,8 @@ class ReloadSystemTest(unittest.TestCase):
         models, graphs = self.second_models(), self.tea_graphs()  # while the cameras calibrate
         self.wait_for('named objects on /kitchen/objects', lambda: len(self.named_frames_since(0)) >= 2, 60.0)
         self.wait_for('/kitchen/action', lambda: len(self.actions) >= 4, 10.0)
+        self.wait_for("the bag's second pass", self.looped, 60.0)
+        self.wait_for('a steady /kitchen/objects', self.steady, 20.0)
         start = len(self.objects), len(self.actions)
 
         for camera in CAMERAS:
