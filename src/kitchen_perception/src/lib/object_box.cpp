@@ -28,6 +28,14 @@ void lowerBottom(OrientedBox& box, const Surface& surface, float height)
   box.center -= 0.5f * drop * surface.normal();
   box.dimensions.z() += drop;
 }
+
+Eigen::Vector3f centroidOf(const Cloud& cloud, const std::vector<int>& indices)
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i : indices)
+    sum += cloud[i].getVector3fMap().cast<double>();
+  return (sum / static_cast<double>(indices.size())).cast<float>();
+}
 }  // namespace
 
 float topOvershoot(std::vector<float> heights)
@@ -101,10 +109,7 @@ void refitBox(const Cloud& cloud, const std::vector<Surface>& surfaces, const Ob
     lowerBottom(object.box, surface, 0.f);
   else if (grid_bottom < bottom)
     lowerBottom(object.box, surface, grid_bottom);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int i : object.indices)
-    sum += cloud[i].getVector3fMap().cast<double>();
-  object.centroid = (sum / static_cast<double>(object.indices.size())).cast<float>();
+  object.centroid = centroidOf(cloud, object.indices);
 }
 
 Object describeObject(int width, int height, const Cloud& cloud, const std::vector<Surface>& surfaces,
@@ -114,14 +119,10 @@ Object describeObject(int width, int height, const Cloud& cloud, const std::vect
   const std::vector<int>& indices = segments.members[id];
   Object object;
   std::vector<int> votes(surfaces.size(), 0);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i : indices)
-  {
     ++votes[stands_on[i]];
-    sum += cloud[i].getVector3fMap().cast<double>();
-  }
   object.surface_index = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-  object.centroid = (sum / static_cast<double>(indices.size())).cast<float>();
+  object.centroid = centroidOf(cloud, indices);
   const Surface& surface = surfaces[object.surface_index];
   object.box = topTrimmedBox(cloud, indices, surface);
 

@@ -57,6 +57,13 @@ def crop_to_table(kitchen, camera, points):
     return cropped
 
 
+def object_record(obj, centre, points):
+    """The sidecar's record of one labelled object: ``centre`` in the scene's frame, ``points`` labelled."""
+    return {'id': int(obj.label + 1), 'name': obj.name, 'category': obj.category,
+            'centre': [round(float(v), 5) for v in centre], 'size': [round(float(v), 4) for v in obj.size],
+            'points': int(points)}
+
+
 def scene_labels(camera, view, truth, valid):
     """(label image (h, w) uint32, [object record]) of one view: the objects the camera sees."""
     labels = np.zeros(view.label.shape, np.uint32)
@@ -69,11 +76,8 @@ def scene_labels(camera, view, truth, valid):
             continue
         identifier = obj.label + 1            # mOSD's objects start at id 2
         labels[mask] = object_label(identifier)
-        objects.append({'id': int(identifier), 'name': obj.name, 'category': obj.category,
-                        'centre': [round(float(v), 5) for v in to_optical.apply(obj.pose.t[None])[0]],
-                        'size': [round(float(v), 4) for v in obj.size],
-                        'points': int(np.count_nonzero(mask)),
-                        'visibility': round(float(obj.visibility[camera.name]), 4)})
+        objects.append(dict(object_record(obj, to_optical.apply(obj.pose.t[None])[0], np.count_nonzero(mask)),
+                            visibility=round(float(obj.visibility[camera.name]), 4)))
     return labels, objects
 
 
@@ -110,10 +114,7 @@ def merged_scene(sim, frame):
     for obj in seen.values():
         count = int(np.count_nonzero(labels == object_label(obj.label + 1)))
         if count:   # not an object on a shelf, outside the crop
-            objects.append({'id': int(obj.label + 1), 'name': obj.name, 'category': obj.category,
-                            'centre': [round(float(v), 5) for v in obj.pose.t],
-                            'size': [round(float(v), 4) for v in obj.size], 'points': count,
-                            'cameras': sorted(obj.cameras)})
+            objects.append(dict(object_record(obj, obj.pose.t, count), cameras=sorted(obj.cameras)))
     return np.concatenate(points), np.concatenate(colours), labels, objects
 
 
