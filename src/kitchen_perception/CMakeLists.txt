@@ -64,6 +64,7 @@ add_library(${PROJECT_NAME}
   src/lib/segmentation_score.cpp
   src/lib/surface_segmentation.cpp
   src/lib/synthetic_scene.cpp
+  src/lib/top_steps.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${OpenCV_LIBRARIES} ${PCL_LIBRARIES})
 
@@ -116,6 +117,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_segmentation_score.cpp
     test/test_segmentation_steps.cpp
     test/test_surface_segmentation.cpp
+    test/test_top_steps.cpp
   )
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME} ${catkin_LIBRARIES})
   add_dependencies(test_${PROJECT_NAME} ${PROJECT_NAME}_gencfg)

@@ -23,6 +23,7 @@ struct ObjectSegmentationParams
   double concavity_threshold = 0.004; ///< m (up to 1 m range, then growing with it), a point this far behind the chord lies on a concave edge
   double colour_edge = 0.0;           ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
   bool merge_parts = true;            ///< merge segments that are parts of one object
+  double top_step = 0.02;             ///< m, a segment whose tops stand side by side this far apart in height is split; 0: off
   double part_height_tolerance = 0.02;  ///< m, parts of one object reach the same height within this
   double part_max_seen_surface = 0.05;  ///< separated parts: fraction of the surface under their union that may be seen
   double part_rim_residual = 0.007;   ///< m, touching parts: RMS distance of their top edges from one circle ...
@@ -43,6 +44,7 @@ struct ObjectSegmentationParams
     v("concavity_threshold", concavity_threshold);
     v("colour_edge", colour_edge);
     v("merge_parts", merge_parts);
+    v("top_step", top_step);
     v("part_height_tolerance", part_height_tolerance);
     v("part_max_seen_surface", part_max_seen_surface);
     v("part_rim_residual", part_rim_residual);

@@ -339,6 +339,8 @@ std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, con
                steps::numberSegments(component);
   if (params_.merge_parts)
     steps::mergeParts(params_, cloud, surfaces, viewpoint, surface_of, linked, segments);
+  if (params_.top_step > 0)
+    steps::splitAtTopSteps(width, height, cloud, surfaces, surface_of.stands_on, viewpoint, focal, params_, segments);
 
   std::vector<Object> objects;
   for (int id = 0; id < static_cast<int>(segments.members.size()); ++id)
