@@ -176,6 +176,34 @@ TEST_F(ObjectSegmentationTest, EmptyTableHasNoObjects)
 }
 
 // Unorganized clouds are projected onto a pixel grid (test_grid_projection.cpp).
+TEST_F(ObjectSegmentationTest, DescribesGivenPointSetsAsItsOwnSegments)
+{
+  scene_.boxes = { { { -0.2f, 0.1f, top_ + 0.1f }, { 0.16f, 0.06f, 0.2f }, 0.4f } };
+  scene_.cylinders = { { { 0.15f, -0.1f, top_ }, 0.04f, 0.12f } };
+  ASSERT_EQ(segment().size(), 2u);
+  std::vector<std::vector<int>> labelled(3);  // the box, the cylinder and a set of table pixels only
+  for (std::size_t i = 0; i < labels_.size(); ++i)
+    if (labels_[i] >= SyntheticScene::kObjectLabel)
+      labelled[labels_[i] - SyntheticScene::kObjectLabel].push_back(static_cast<int>(i));
+    else if (labels_[i] == SyntheticScene::kTable)
+      labelled[2].push_back(static_cast<int>(i));
+  const std::vector<Object> described = ObjectSegmentation(params_.object)
+                                            .describe(*result_.clouds.cut, result_.surfaces,
+                                                      camera_.world_from_camera.translation(), labelled);
+  ASSERT_EQ(described.size(), 2u);  // the table's pixels stand on no surface
+  for (int k = 0; k < 2; ++k)
+  {
+    const Object* segmented = objectFor(k);
+    ASSERT_NE(segmented, nullptr);
+    EXPECT_LT((described[k].box.center - segmented->box.center).norm(), 0.002);
+    EXPECT_LT((described[k].box.dimensions - segmented->box.dimensions).norm(), 0.004);
+  }
+  Cloud row = *result_.clouds.cut;
+  row.width = static_cast<std::uint32_t>(row.size());
+  row.height = 1;
+  EXPECT_THROW(ObjectSegmentation().describe(row, result_.surfaces, Eigen::Vector3f::Zero(), labelled), InputError);
+}
+
 TEST(ObjectSegmentationInput, AcceptsAnUnorganizedCloud)
 {
   Cloud cloud;

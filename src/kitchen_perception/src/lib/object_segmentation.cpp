@@ -356,4 +356,38 @@ std::vector<Object> ObjectSegmentation::segmentOrganized(const Cloud& cloud, con
   return objects;
 }
 
+std::vector<Object> ObjectSegmentation::describe(const Cloud& cloud, const std::vector<Surface>& surfaces,
+                                                 const Eigen::Vector3f& viewpoint,
+                                                 const std::vector<std::vector<int>>& point_sets) const
+{
+  namespace steps = segmentation_steps;
+  requireOrganized(cloud, "ObjectSegmentation", 1);
+  const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
+  const steps::SurfaceOfPixel surface_of = steps::assignSurfaces(cloud, surfaces, params_);
+  const steps::Candidates candidates = steps::removeOutliers(cloud, surface_of.stands_on, viewpoint, params_);
+  steps::Segments segments{ std::vector<int>(cloud.size(), -1), {} };  // in the order of the sets
+  for (const std::vector<int>& set : point_sets)
+  {
+    std::vector<int> members;
+    for (int i : set)
+      if (i >= 0 && i < static_cast<int>(cloud.size()) && candidates.keep[i] && segments.segment_of[i] < 0)
+      {
+        segments.segment_of[i] = static_cast<int>(segments.members.size());
+        members.push_back(i);
+      }
+    if (members.empty())
+      continue;
+    std::sort(members.begin(), members.end());
+    segments.members.push_back(std::move(members));
+  }
+  const float focal = steps::estimateFocalLength(cloud, viewpoint);
+  std::vector<Object> objects;
+  for (int id = 0; id < static_cast<int>(segments.members.size()); ++id)
+    objects.push_back(steps::describeObject(width, height, cloud, surfaces, surface_of.stands_on, segments, id,
+                                            viewpoint, focal, params_));
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    objects[k].indices = std::move(segments.members[k]);
+  return objects;
+}
+
 }  // namespace kitchen_perception

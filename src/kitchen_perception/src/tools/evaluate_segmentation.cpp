@@ -23,12 +23,15 @@ namespace
 {
 const char* kUsage =
     "usage: evaluate_segmentation --mosd DIR [--json OUT] [--params YAML] [--iou 0.5] [--png-dir DIR]\n"
+    "                             [--true-segments]\n"
     "  Segments every .pcd file of a folder of mOSD-format scenes (a uint32 label field;\n"
     "  organized or not) with no world transform and matches the objects to the labels\n"
     "  (object id = label / 10 for labels >= 20) by point-set IoU. Scenes named learnN or\n"
     "  testN are also counted in mOSD's groups. A scene NAME.pcd with a NAME.json of true\n"
     "  object centres (objects[].id, .centre; kitchen_sim make_segmentation_dataset) also\n"
-    "  gets the mean distance of the matched objects' box centres from them.";
+    "  gets the mean distance of the matched objects' box centres from them. --true-segments:\n"
+    "  the labelled objects' points instead of the segmentation's, boxed as the object stage\n"
+    "  boxes its segments (organized clouds): the centre error of the boxes alone.";
 
 /// A group of mOSD's scenes (README_mOSD.md): `set`N for N in first..last.
 struct Group
@@ -128,9 +131,23 @@ std::vector<Scene> scenesIn(const fs::path& dir)
   return scenes;
 }
 
-/// Segments a scene and scores it; writes its overlay into `png_dir` unless empty.
+/// The labelled objects of a scene as point sets (object id = label / 10 >= 2).
+std::vector<std::vector<int>> labelledObjects(const std::vector<uint32_t>& labels)
+{
+  std::map<uint32_t, std::vector<int>> objects;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] / 10 >= 2)
+      objects[labels[i] / 10].push_back(static_cast<int>(i));
+  std::vector<std::vector<int>> sets;
+  for (auto& entry : objects)
+    sets.push_back(std::move(entry.second));
+  return sets;
+}
+
+/// Segments a scene (or, with `true_segments`, boxes its labelled objects)
+/// and scores it; writes its overlay into `png_dir` unless empty.
 void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double threshold, const std::string& png_dir,
-                   Scene& scene)
+                   bool true_segments, Scene& scene)
 {
   const std::string file = scene.name + ".pcd";
   std::vector<uint32_t> labels;
@@ -138,7 +155,13 @@ void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double
   if (labels.size() != cloud->size())
     throw std::runtime_error(file + " has no label field");
   kp::Pipeline pipeline(params);
-  const kp::PipelineResult result = pipeline.run(cloud);
+  kp::PipelineResult result = pipeline.run(cloud);
+  if (true_segments && cloud->height <= 1)
+    throw std::runtime_error(file + ": --true-segments needs an organized cloud");
+  if (true_segments)
+    result.objects = kp::ObjectSegmentation(params.object)
+                         .describe(*result.clouds.cut, result.surfaces, result.world_from_camera.translation(),
+                                   labelledObjects(labels));
   scene.width = cloud->width;
   scene.height = cloud->height;
   scene.counts = kp::scoreSegmentation(labels, result.objects, threshold, trueCentres(dir / (scene.name + ".json")));
@@ -211,7 +234,7 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
 int main(int argc, char** argv)
 {
   return kp::tools::runTool("evaluate_segmentation", [&] {
-    const kp::tools::Args args(argc, argv);
+    const kp::tools::Args args(argc, argv, { "true-segments" });
     if (!args.has("mosd"))
     {
       std::cerr << kUsage << "\n";
@@ -231,7 +254,7 @@ int main(int argc, char** argv)
     kp::tools::Progress progress("evaluate_segmentation", scenes.size());
     for (std::size_t k = 0; k < scenes.size(); ++k)
     {
-      evaluateScene(dir, params, threshold, png_dir, scenes[k]);
+      evaluateScene(dir, params, threshold, png_dir, args.has("true-segments"), scenes[k]);
       total.add(scenes[k].counts);
       progress.update(k + 1, scenes[k].name + " P=" + std::to_string(total.precision()).substr(0, 5) +
                                  " R=" + std::to_string(total.recall()).substr(0, 5));
