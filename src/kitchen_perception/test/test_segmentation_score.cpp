@@ -89,3 +89,19 @@ TEST(scoreSegmentation, Centre_Error_Is_That_Of_The_Best_Match_Of_Each_Found_Obj
   EXPECT_NEAR(total.meanCentreError(), 0.03, 1e-6);
   EXPECT_EQ(total.ground_truth, 4);
 }
+
+TEST(scoreSegmentation, Matches_Give_Each_Labelled_Object_Its_Best_IoU_And_Centre_Offset)
+{
+  const std::map<int, Eigen::Vector3f> centres = { { 2, Eigen::Vector3f(0.f, 0.f, 1.f) } };
+  std::vector<ObjectMatch> matches;
+  scoreSegmentation(twoObjects(), { objectOf(0, 10, Eigen::Vector3f(0.01f, 0.f, 1.f)), objectOf(10, 14) }, 0.5, centres,
+                    &matches);
+  ASSERT_EQ(matches.size(), 2u);
+  EXPECT_EQ(matches[0].id, 2);
+  EXPECT_DOUBLE_EQ(matches[0].best_iou, 1.0);
+  EXPECT_TRUE(matches[0].centred);
+  EXPECT_NEAR(matches[0].centre_offset.x(), 0.01f, 1e-6f);
+  EXPECT_EQ(matches[1].id, 3);
+  EXPECT_DOUBLE_EQ(matches[1].best_iou, 0.4);  // below the threshold: no centre
+  EXPECT_FALSE(matches[1].centred);
+}

@@ -28,12 +28,24 @@ struct SegmentationCounts
   double meanCentreError() const;  ///< m, NaN with no centred object
 };
 
+/// One ground-truth object's match: its best IoU with any prediction and,
+/// when matched with a true centre, the offset of that prediction's box centre.
+struct ObjectMatch
+{
+  int id = 0;
+  double best_iou = 0.0;
+  bool centred = false;
+  Eigen::Vector3f centre_offset = Eigen::Vector3f::Zero();  ///< box centre minus true centre
+};
+
 /// Matches `objects` (indices into the labelled cloud) to the ground-truth
 /// objects of `labels` at IoU >= `iou_threshold`. For each matched ground-truth
 /// object with an entry in `true_centres` (object id -> centre, in the frame of
 /// the objects' boxes) the centre error is the distance from the box centre of
 /// its best-overlapping prediction, the centre a user positioning it is given.
+/// `matches`, when given, receives one entry per ground-truth object, by id.
 SegmentationCounts scoreSegmentation(const std::vector<uint32_t>& labels, const std::vector<Object>& objects,
-                                     double iou_threshold, const std::map<int, Eigen::Vector3f>& true_centres = {});
+                                     double iou_threshold, const std::map<int, Eigen::Vector3f>& true_centres = {},
+                                     std::vector<ObjectMatch>* matches = nullptr);
 
 }  // namespace kitchen_perception

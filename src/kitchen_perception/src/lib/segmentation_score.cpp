@@ -35,7 +35,8 @@ double SegmentationCounts::meanCentreError() const
 }
 
 SegmentationCounts scoreSegmentation(const std::vector<uint32_t>& labels, const std::vector<Object>& objects,
-                                     double iou_threshold, const std::map<int, Eigen::Vector3f>& true_centres)
+                                     double iou_threshold, const std::map<int, Eigen::Vector3f>& true_centres,
+                                     std::vector<ObjectMatch>* matches)
 {
   std::map<int, int> gt_size;  // object id -> points
   for (uint32_t l : labels)
@@ -62,19 +63,30 @@ SegmentationCounts scoreSegmentation(const std::vector<uint32_t>& labels, const 
     }
     c.matched_pred += best >= iou_threshold;
   }
-  for (const auto& [id, match] : best_for_gt)
+  if (matches)
+    matches->clear();
+  for (const auto& [id, points] : gt_size)
   {
-    c.best_iou_sum += match.first;
-    if (match.first < iou_threshold)
-      continue;
-    ++c.matched_gt;
-    c.iou_sum += match.first;
-    const auto centre = true_centres.find(id);
-    if (centre != true_centres.end())
+    const auto found = best_for_gt.find(id);
+    ObjectMatch result;
+    result.id = id;
+    result.best_iou = found == best_for_gt.end() ? 0.0 : found->second.first;
+    c.best_iou_sum += result.best_iou;
+    if (result.best_iou >= iou_threshold)
     {
-      ++c.centred;
-      c.centre_error_sum += (match.second->box.center - centre->second).norm();
+      ++c.matched_gt;
+      c.iou_sum += result.best_iou;
+      const auto centre = true_centres.find(id);
+      if (centre != true_centres.end())
+      {
+        result.centred = true;
+        result.centre_offset = found->second.second->box.center - centre->second;
+        ++c.centred;
+        c.centre_error_sum += result.centre_offset.norm();
+      }
     }
+    if (matches)
+      matches->push_back(result);
   }
   return c;
 }

@@ -55,6 +55,7 @@ struct Scene
   int number = -1;   ///< N of learnN / testN
   std::size_t width = 0, height = 0;
   Counts counts;
+  std::vector<kp::ObjectMatch> objects;  ///< per labelled object
   std::array<double, kp::kStageCount> ms{};
 };
 
@@ -164,7 +165,8 @@ void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double
                                    labelledObjects(labels));
   scene.width = cloud->width;
   scene.height = cloud->height;
-  scene.counts = kp::scoreSegmentation(labels, result.objects, threshold, trueCentres(dir / (scene.name + ".json")));
+  scene.counts =
+      kp::scoreSegmentation(labels, result.objects, threshold, trueCentres(dir / (scene.name + ".json")), &scene.objects);
   scene.ms = result.milliseconds;
   if (!png_dir.empty())
     cv::imwrite((fs::path(png_dir) / (scene.name + ".png")).string(), kp::tools::overlayAnyCloud(*cloud, result.objects));
@@ -224,7 +226,15 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
     j.key("ms").beginObject();
     for (int k = 0; k < kp::kStageCount; ++k)
       j.key(kp::kStageNames[k]).value(s.ms[k]);
-    j.endObject().endObject();
+    j.endObject().key("objects").beginArray();
+    for (const kp::ObjectMatch& m : s.objects)
+    {
+      j.beginObject().key("id").value(m.id).key("best_iou").value(m.best_iou);
+      if (m.centred)
+        j.key("centre_offset_m").beginArray().value(m.centre_offset.x()).value(m.centre_offset.y()).value(m.centre_offset.z()).endArray();
+      j.endObject();
+    }
+    j.endArray().endObject();
   }
   j.endArray().endObject();
   return json.str();
