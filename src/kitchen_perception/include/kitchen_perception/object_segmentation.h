@@ -130,11 +130,14 @@ public:
                               const PinholeCamera& camera) const;
 
   /// Step 6 alone on given point sets of an organized cloud (each a list of
-  /// indices): the objects the stage would report for them as segments, of
-  /// their points the candidates that steps 1-2 keep (standing on a surface,
-  /// no outliers), sets with none left skipped. Measures the boxes apart from
-  /// the segmentation (evaluate_segmentation --true-segments). Throws
-  /// InputError unless the cloud is organized and usable.
+  /// indices): the objects the stage would report for them as segments. Of a
+  /// set it keeps the candidates steps 1-2 keep (standing on a surface, no
+  /// outliers) and of those the largest part connected as step 4 connects
+  /// pixels: what one segment can hold (a labelled object's pixels also hold
+  /// flying pixels with the background's range). Sets with none left are
+  /// skipped. Measures the boxes apart from the segmentation
+  /// (evaluate_segmentation --true-segments). Throws InputError unless the
+  /// cloud is organized and usable.
   std::vector<Object> describe(const Cloud& cloud, const std::vector<Surface>& surfaces,
                                const Eigen::Vector3f& viewpoint, const std::vector<std::vector<int>>& point_sets) const;
 

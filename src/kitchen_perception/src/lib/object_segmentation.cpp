@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <numeric>
 
 namespace kitchen_perception
@@ -365,19 +366,33 @@ std::vector<Object> ObjectSegmentation::describe(const Cloud& cloud, const std::
   const int width = static_cast<int>(cloud.width), height = static_cast<int>(cloud.height);
   const steps::SurfaceOfPixel surface_of = steps::assignSurfaces(cloud, surfaces, params_);
   const steps::Candidates candidates = steps::removeOutliers(cloud, surface_of.stands_on, viewpoint, params_);
+  const steps::PixelLinks linked(cloud, candidates, params_.distance_tol);
   steps::Segments segments{ std::vector<int>(cloud.size(), -1), {} };  // in the order of the sets
   for (const std::vector<int>& set : point_sets)
   {
-    std::vector<int> members;
+    steps::PixelMask in_set(cloud.size(), 0);
     for (int i : set)
       if (i >= 0 && i < static_cast<int>(cloud.size()) && candidates.keep[i] && segments.segment_of[i] < 0)
+        in_set[i] = 1;
+    // Its largest connected part: what a segment of it can hold.
+    const std::vector<int> component =
+        steps::connectComponents(width, height, in_set, steps::PixelMask(cloud.size(), 0), linked);
+    std::map<int, int> sizes;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (in_set[i])
+        ++sizes[component[i]];
+    if (sizes.empty())
+      continue;
+    const int largest = std::max_element(sizes.begin(), sizes.end(), [](const auto& a, const auto& b) {
+                          return a.second < b.second;
+                        })->first;
+    std::vector<int> members;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (in_set[i] && component[i] == largest)
       {
         segments.segment_of[i] = static_cast<int>(segments.members.size());
-        members.push_back(i);
+        members.push_back(static_cast<int>(i));
       }
-    if (members.empty())
-      continue;
-    std::sort(members.begin(), members.end());
     segments.members.push_back(std::move(members));
   }
   const float focal = steps::estimateFocalLength(cloud, viewpoint);

@@ -30,8 +30,9 @@ const char* kUsage =
     "  testN are also counted in mOSD's groups. A scene NAME.pcd with a NAME.json of true\n"
     "  object centres (objects[].id, .centre; kitchen_sim make_segmentation_dataset) also\n"
     "  gets the mean distance of the matched objects' box centres from them. --true-segments:\n"
-    "  the labelled objects' points instead of the segmentation's, boxed as the object stage\n"
-    "  boxes its segments (organized clouds): the centre error of the boxes alone.";
+    "  each labelled object's largest connected part instead of the segmentation's objects,\n"
+    "  boxed as the object stage boxes its segments (organized clouds): the segments one could\n"
+    "  hope for, and the centre error of their boxes.";
 
 /// A group of mOSD's scenes (README_mOSD.md): `set`N for N in first..last.
 struct Group
