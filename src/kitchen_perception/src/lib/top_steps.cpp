@@ -66,15 +66,15 @@ private:
   std::vector<int> place_;
 };
 
-/// A segment's members on its surface: their heights, and their positions in its plane on demand.
+/// A segment's members on its surface: their heights and their positions in its plane, on demand.
 struct SegmentGeometry
 {
   const Cloud* cloud = nullptr;
   const std::vector<int>* members = nullptr;
   const Surface* surface = nullptr;
   Eigen::Matrix<float, 2, 3> in_plane;  ///< the surface's in-plane axes as rows
-  std::vector<float> height;
 
+  float height(int k) const { return surface->height((*cloud)[(*members)[k]].getVector3fMap()); }
   cv::Point2f flat(int k) const
   {
     const Eigen::Vector2f q = in_plane * (*cloud)[(*members)[k]].getVector3fMap();
@@ -93,9 +93,6 @@ SegmentGeometry describeSegment(const Cloud& cloud, const std::vector<Surface>& 
   geometry.members = &members;
   geometry.surface = &surfaces[std::max_element(votes.begin(), votes.end()) - votes.begin()];
   geometry.in_plane = frameWithUp(geometry.surface->normal()).leftCols<2>().transpose();
-  geometry.height.reserve(members.size());
-  for (int i : members)
-    geometry.height.push_back(geometry.surface->height(cloud[i].getVector3fMap()));
   return geometry;
 }
 
@@ -111,8 +108,7 @@ struct LevelSamples
 /// the row and the column, are in the segment and differ in height by less
 /// than kMaxTilt of their distance.
 LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::vector<int>& segment_of,
-                                      int id, const std::vector<int>& members, const MemberIndex& position,
-                                      const SegmentGeometry& geometry,
+                                      int id, const std::vector<int>& members, const SegmentGeometry& geometry,
                                       const Eigen::Vector3f& viewpoint, float focal)
 {
   LevelSamples samples;
@@ -121,7 +117,7 @@ LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::v
     return u >= 0 && v >= 0 && u < width && v < height && segment_of[v * width + u] == id;
   };
   const auto levelAlong = [&](int a, int b) {
-    const float rise = geometry.height[position[a]] - geometry.height[position[b]];
+    const float rise = geometry.surface->height(cloud[a].getVector3fMap()) - geometry.surface->height(cloud[b].getVector3fMap());
     return rise * rise < kMaxTilt * kMaxTilt * (cloud[a].getVector3fMap() - cloud[b].getVector3fMap()).squaredNorm();
   };
   // The chord in pixels at the segment's range (its middle member's): one object spans a few per cent of it.
@@ -175,7 +171,7 @@ std::vector<Level> topLevels(int width, const std::vector<int>& members, const M
         if (j < 0)
           continue;
         const int b = position[j];
-        if (!level[b] || face_of[b] >= 0 || std::abs(geometry.height[b] - geometry.height[a]) >= kSameTop)
+        if (!level[b] || face_of[b] >= 0 || std::abs(geometry.height(b) - geometry.height(a)) >= kSameTop)
           continue;
         face_of[b] = face_of[a];
         stack.push_back(b);
@@ -188,7 +184,7 @@ std::vector<Level> topLevels(int width, const std::vector<int>& members, const M
     {
       std::vector<float> heights;
       for (int k : faces[f])
-        heights.push_back(geometry.height[k]);
+        heights.push_back(geometry.height(k));
       std::sort(heights.begin(), heights.end());
       const float spread = heights[heights.size() * 9 / 10] - heights[heights.size() / 10];
       if (spread <= kTopSpread * top_step)
@@ -228,7 +224,8 @@ double shareInside(const Level& inner, const Level& outer, const SegmentGeometry
 /// do not rise above it (the sides above a lower top go to the higher one);
 /// -1 for pixels no top reaches.
 std::vector<int> growLevels(int width, const std::vector<int>& members, const MemberIndex& position,
-                            const std::vector<int>& segment_of, int id, const std::vector<Level>& levels, const SegmentGeometry& geometry)
+                            const std::vector<int>& segment_of, int id, const std::vector<Level>& levels,
+                            const std::vector<float>& heights)
 {
   std::vector<int> owner(members.size(), -1);
   std::deque<int> queue;
@@ -247,7 +244,7 @@ std::vector<int> growLevels(int width, const std::vector<int>& members, const Me
       if (j < 0)
         continue;
       const int n = position[j];
-      if (owner[n] >= 0 || geometry.height[n] > levels[owner[k]].height + kAboveTop)
+      if (owner[n] >= 0 || heights[n] > levels[owner[k]].height + kAboveTop)
         continue;
       owner[n] = owner[k];
       queue.push_back(n);
@@ -266,7 +263,10 @@ std::vector<int> assignToLevels(int width, const std::vector<int>& members, cons
                                 const std::vector<int>& segment_of, int id, const std::vector<Level>& levels,
                                 const SegmentGeometry& geometry)
 {
-  const std::vector<int> grown = growLevels(width, members, position, segment_of, id, levels, geometry);
+  std::vector<float> heights(members.size());
+  for (std::size_t k = 0; k < members.size(); ++k)
+    heights[k] = geometry.height(static_cast<int>(k));
+  const std::vector<int> grown = growLevels(width, members, position, segment_of, id, levels, heights);
   std::vector<int> owner(members.size(), static_cast<int>(levels.size()) - 1);
   std::vector<double> outside(levels.size());
   for (std::size_t k = 0; k < members.size(); ++k)
@@ -275,7 +275,7 @@ std::vector<int> assignToLevels(int width, const std::vector<int>& members, cons
     double nearest = std::numeric_limits<double>::max();
     for (std::size_t l = 0; l < levels.size(); ++l)
     {
-      if (geometry.height[k] > levels[l].height + kAboveTop)
+      if (heights[k] > levels[l].height + kAboveTop)
         outside[l] = std::numeric_limits<double>::max();
       else if (cv::pointPolygonTest(levels[l].hull, flat, false) >= 0)
         outside[l] = 0.0;
@@ -308,8 +308,8 @@ void splitAtTopSteps(int width, int height, const Cloud& cloud, const std::vecto
       continue;
     const MemberIndex position(members);
     const SegmentGeometry geometry = describeSegment(cloud, surfaces, stands_on, members);
-    const LevelSamples level = levelPixels(width, height, cloud, segments.segment_of, static_cast<int>(id),
-                                                        members, position, geometry, viewpoint, focal);
+    const LevelSamples level =
+        levelPixels(width, height, cloud, segments.segment_of, static_cast<int>(id), members, geometry, viewpoint, focal);
     std::vector<Level> levels =
         topLevels(width, members, position, segments.segment_of, static_cast<int>(id), level, geometry, min_top, top_step);
     // A level inside a higher one's footprint is a container's floor, not an object.
