@@ -31,9 +31,10 @@ constexpr float kSameTop = 0.01f;
 /// leaning object, whose level pixels may fall into pieces at different
 /// heights, is none.
 constexpr float kTopSpread = 0.5f;
-/// A level contained in a higher one's footprint (a share of its points inside
-/// the other's convex hull, grown by kFootprintGrowth) is the floor of a
-/// container, not an object.
+/// A level surrounded by what of the segment rises above it (a share of its
+/// points inside the convex hull of the segment's points `top_step` higher,
+/// grown by kFootprintGrowth) is the floor of a container, not an object: its
+/// walls, even a rim too thin for a level of its own, stand around it.
 constexpr double kContained = 0.5;
 constexpr double kFootprintGrowth = 0.01;
 /// A point lies no higher than its object's top by more than the depth noise.
@@ -210,13 +211,24 @@ std::vector<Level> topLevels(int width, const std::vector<int>& members, const M
   return levels;
 }
 
-/// Share of `inner`'s top pixels inside `outer`'s footprint grown by kFootprintGrowth.
-double shareInside(const Level& inner, const Level& outer, const SegmentGeometry& geometry)
+/// Whether `floor` lies inside what of the segment rises `top_step` above it (see kContained).
+bool isFloor(const Level& floor, const std::vector<int>& members, const LevelSamples& samples,
+             const SegmentGeometry& geometry, float top_step)
 {
+  std::vector<cv::Point2f> higher, walls;
+  for (std::size_t k = 0; k < members.size(); ++k)
+  {
+    const int u = members[k] % geometry.cloud->width, v = members[k] / geometry.cloud->width;
+    if (u % samples.stride == 0 && v % samples.stride == 0 && geometry.height(static_cast<int>(k)) > floor.height + top_step)
+      higher.push_back(geometry.flat(static_cast<int>(k)));
+  }
+  if (higher.size() < 3)
+    return false;
+  cv::convexHull(higher, walls);
   int inside = 0;
-  for (int k : inner.tops)
-    inside += cv::pointPolygonTest(outer.hull, geometry.flat(k), true) >= -kFootprintGrowth;
-  return static_cast<double>(inside) / inner.tops.size();
+  for (int k : floor.tops)
+    inside += cv::pointPolygonTest(walls, geometry.flat(k), true) >= -kFootprintGrowth;
+  return inside > kContained * floor.tops.size();
 }
 
 /// The level each member reaches first when the tops grow breadth-first
@@ -312,17 +324,10 @@ void splitAtTopSteps(int width, int height, const Cloud& cloud, const std::vecto
         levelPixels(width, height, cloud, segments.segment_of, static_cast<int>(id), members, geometry, viewpoint, focal);
     std::vector<Level> levels =
         topLevels(width, members, position, segments.segment_of, static_cast<int>(id), level, geometry, min_top, top_step);
-    // A level inside a higher one's footprint is a container's floor, not an object.
-    for (std::size_t a = 0; a < levels.size(); ++a)
-      for (std::size_t b = a + 1; b < levels.size(); ++b)
-        if (!levels[a].tops.empty() && !levels[b].tops.empty() &&
-            shareInside(levels[a], levels[b], geometry) > kContained)
-        {
-          levels[b].tops.insert(levels[b].tops.end(), levels[a].tops.begin(), levels[a].tops.end());
-          levels[a].tops.clear();
-        }
-    levels.erase(std::remove_if(levels.begin(), levels.end(), [](const Level& l) { return l.tops.empty(); }),
-                 levels.end());
+    if (levels.size() > 1)
+      levels.erase(std::remove_if(levels.begin(), levels.end(),
+                                  [&](const Level& l) { return isFloor(l, members, level, geometry, top_step); }),
+                   levels.end());
     std::vector<int> owner;
     while (levels.size() > 1)
     {
