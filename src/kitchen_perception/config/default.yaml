@@ -54,6 +54,7 @@ object_segmentation:
   concavity_scale: 0.01
   concavity_threshold: 0.004
   colour_edge: 0.06   # on in the kitchen (crowded tables), off in the sensor-frame defaults
+  top_step: 0.02      # tops of touching or stacked objects this far apart in height split a segment
   merge_parts: true
   part_height_tolerance: 0.02
   part_max_seen_surface: 0.05
