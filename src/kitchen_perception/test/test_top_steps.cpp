@@ -17,7 +17,8 @@ class OneSegment
 {
 public:
   explicit OneSegment(const SyntheticScene& scene)
-    : camera_(test::tableCamera(scene)), cloud_(test::toWorld(*scene.render(camera_, test::kNoise, 3, &labels_), camera_))
+    : camera_(test::tableCamera(scene))
+    , cloud_(test::toWorld(*scene.render(camera_, test::kNoise, 3, &labels_), camera_))
   {
     params_.min_points = 60;
     surfaces_ = { test::levelSurface(2.f, 0.f, 0.f, scene.tableTop()) };
@@ -82,30 +83,30 @@ SyntheticBox box(float x, float y, float z0, Eigen::Vector3f size)
 }
 }  // namespace
 
-TEST(SplitAtTopSteps, SplitsTouchingBoxesOfDifferentHeights)
+/// `boxes` on the table, in one segment, split into two pieces, one box each.
+void expectOnePiecePerBox(const std::vector<SyntheticBox>& boxes)
 {
   SyntheticScene scene;
-  const float top = scene.tableTop();
-  scene.boxes = { box(-0.04f, 0.f, top, { 0.08f, 0.08f, 0.10f }), box(0.04f, 0.f, top, { 0.08f, 0.08f, 0.18f }) };
-  OneSegment segment(scene);
-  const std::vector<std::map<int, int>> pieces = segment.split(0.02);
+  scene.boxes = boxes;
+  const std::vector<std::map<int, int>> pieces = OneSegment(scene).split(0.02);
   ASSERT_EQ(pieces.size(), 2u);
   for (const auto& piece : pieces)
     EXPECT_GT(purity(piece), 0.9);
   EXPECT_NE(majority(pieces[0]), majority(pieces[1]));
 }
 
+TEST(SplitAtTopSteps, SplitsTouchingBoxesOfDifferentHeights)
+{
+  const float top = SyntheticScene().tableTop();
+  expectOnePiecePerBox(
+      { box(-0.04f, 0.f, top, { 0.08f, 0.08f, 0.10f }), box(0.04f, 0.f, top, { 0.08f, 0.08f, 0.18f }) });
+}
+
 TEST(SplitAtTopSteps, SplitsABoxStandingOnAnother)
 {
-  SyntheticScene scene;
-  const float top = scene.tableTop();
-  scene.boxes = { box(0.f, 0.f, top, { 0.20f, 0.16f, 0.05f }), box(0.03f, 0.02f, top + 0.05f, { 0.08f, 0.08f, 0.10f }) };
-  OneSegment segment(scene);
-  const std::vector<std::map<int, int>> pieces = segment.split(0.02);
-  ASSERT_EQ(pieces.size(), 2u);
-  for (const auto& piece : pieces)
-    EXPECT_GT(purity(piece), 0.9);
-  EXPECT_NE(majority(pieces[0]), majority(pieces[1]));
+  const float top = SyntheticScene().tableTop();
+  expectOnePiecePerBox(
+      { box(0.f, 0.f, top, { 0.20f, 0.16f, 0.05f }), box(0.03f, 0.02f, top + 0.05f, { 0.08f, 0.08f, 0.10f }) });
 }
 
 TEST(SplitAtTopSteps, KeepsAnOpenContainerWhole)

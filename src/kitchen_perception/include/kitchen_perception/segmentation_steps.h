@@ -297,12 +297,12 @@ void mergeParts(const ObjectSegmentationParams& params, const Cloud& cloud, cons
                 Segments& segments);
 
 /// Step 5g (top_steps.cpp): a segment of at least twice `min_points` whose
-/// top faces (level pixels, in components of `min_points` / 4) lie at heights
-/// `top_step` or more apart, side by side, is split: each of its pixels goes
-/// to the nearest footprint of the tops it does not rise above. Touching
-/// objects of different heights whose crease the concave edges missed. A top
-/// within another's footprint (a container's floor, an object standing on
-/// another) splits nothing; no piece is left under `min_points`.
+/// top faces (level pixels, in faces of `min_points` / 4) lie at heights
+/// `top_step` or more apart is split, one object per top: touching objects
+/// of different heights and stacked objects whose crease the concave edges
+/// missed. Each pixel goes to the nearest footprint of the tops it does not
+/// rise above. A top surrounded by what of the segment rises above it (a
+/// container's floor) splits nothing; no piece is left under `min_points`.
 void splitAtTopSteps(int width, int height, const Cloud& cloud, const std::vector<Surface>& surfaces,
                      const std::vector<int>& stands_on, const Eigen::Vector3f& viewpoint, float focal,
                      const ObjectSegmentationParams& params, Segments& segments);

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <numeric>
 
 namespace kitchen_perception
 {
@@ -108,9 +107,9 @@ struct LevelSamples
 /// The members on the lattice where the points a chord to either side, along
 /// the row and the column, are in the segment and differ in height by less
 /// than kMaxTilt of their distance.
-LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::vector<int>& segment_of,
-                                      int id, const std::vector<int>& members, const SegmentGeometry& geometry,
-                                      const Eigen::Vector3f& viewpoint, float focal)
+LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::vector<int>& segment_of, int id,
+                         const std::vector<int>& members, const SegmentGeometry& geometry,
+                         const Eigen::Vector3f& viewpoint, float focal)
 {
   LevelSamples samples;
   samples.level.assign(members.size(), 0);
@@ -118,8 +117,9 @@ LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::v
     return u >= 0 && v >= 0 && u < width && v < height && segment_of[v * width + u] == id;
   };
   const auto levelAlong = [&](int a, int b) {
-    const float rise = geometry.surface->height(cloud[a].getVector3fMap()) - geometry.surface->height(cloud[b].getVector3fMap());
-    return rise * rise < kMaxTilt * kMaxTilt * (cloud[a].getVector3fMap() - cloud[b].getVector3fMap()).squaredNorm();
+    const Eigen::Vector3f pa = cloud[a].getVector3fMap(), pb = cloud[b].getVector3fMap();
+    const float rise = geometry.surface->height(pa) - geometry.surface->height(pb);
+    return rise * rise < kMaxTilt * kMaxTilt * (pa - pb).squaredNorm();
   };
   // The chord in pixels at the segment's range (its middle member's): one object spans a few per cent of it.
   const int middle = members[members.size() / 2];
@@ -132,7 +132,7 @@ LevelSamples levelPixels(int width, int height, const Cloud& cloud, const std::v
     if (u % samples.stride || v % samples.stride)
       continue;
     samples.level[k] = member(u - d, v) && member(u + d, v) && levelAlong(i - d, i + d) && member(u, v - d) &&
-               member(u, v + d) && levelAlong(i - d * width, i + d * width);
+                       member(u, v + d) && levelAlong(i - d * width, i + d * width);
   }
   return samples;
 }
@@ -145,12 +145,13 @@ struct Level
   std::vector<cv::Point2f> hull;
 };
 
-/// The top faces of a segment: components of level pixels (4-neighbours within
-/// kSameTop in height) of at least `min_top` pixels, grouped into levels
-/// whose heights lie `top_step` or more apart.
+/// The top faces of a segment: components of level samples (lattice
+/// neighbours within kSameTop in height) covering at least `min_top` pixels
+/// and level within kTopSpread, grouped into levels whose heights lie
+/// `top_step` or more apart, lowest first.
 std::vector<Level> topLevels(int width, const std::vector<int>& members, const MemberIndex& position,
-                             const std::vector<int>& segment_of, int id,
-                             const LevelSamples& samples, const SegmentGeometry& geometry, int min_top, float top_step)
+                             const std::vector<int>& segment_of, int id, const LevelSamples& samples,
+                             const SegmentGeometry& geometry, int min_top, float top_step)
 {
   const std::vector<std::uint8_t>& level = samples.level;
   std::vector<int> face_of(members.size(), -1);
@@ -219,7 +220,8 @@ bool isFloor(const Level& floor, const std::vector<int>& members, const LevelSam
   for (std::size_t k = 0; k < members.size(); ++k)
   {
     const int u = members[k] % geometry.cloud->width, v = members[k] / geometry.cloud->width;
-    if (u % samples.stride == 0 && v % samples.stride == 0 && geometry.height(static_cast<int>(k)) > floor.height + top_step)
+    const bool sample = u % samples.stride == 0 && v % samples.stride == 0;
+    if (sample && geometry.height(static_cast<int>(k)) > floor.height + top_step)
       higher.push_back(geometry.flat(static_cast<int>(k)));
   }
   if (higher.size() < 3)
@@ -320,10 +322,10 @@ void splitAtTopSteps(int width, int height, const Cloud& cloud, const std::vecto
       continue;
     const MemberIndex position(members);
     const SegmentGeometry geometry = describeSegment(cloud, surfaces, stands_on, members);
-    const LevelSamples level =
-        levelPixels(width, height, cloud, segments.segment_of, static_cast<int>(id), members, geometry, viewpoint, focal);
-    std::vector<Level> levels =
-        topLevels(width, members, position, segments.segment_of, static_cast<int>(id), level, geometry, min_top, top_step);
+    const LevelSamples level = levelPixels(width, height, cloud, segments.segment_of, static_cast<int>(id), members,
+                                           geometry, viewpoint, focal);
+    std::vector<Level> levels = topLevels(width, members, position, segments.segment_of, static_cast<int>(id), level,
+                                          geometry, min_top, top_step);
     if (levels.size() > 1)
       levels.erase(std::remove_if(levels.begin(), levels.end(),
                                   [&](const Level& l) { return isFloor(l, members, level, geometry, top_step); }),

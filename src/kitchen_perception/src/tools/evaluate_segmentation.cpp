@@ -166,8 +166,8 @@ void evaluateScene(const fs::path& dir, const kp::PipelineParams& params, double
                                    labelledObjects(labels));
   scene.width = cloud->width;
   scene.height = cloud->height;
-  scene.counts =
-      kp::scoreSegmentation(labels, result.objects, threshold, trueCentres(dir / (scene.name + ".json")), &scene.objects);
+  const std::map<int, Eigen::Vector3f> centres = trueCentres(dir / (scene.name + ".json"));
+  scene.counts = kp::scoreSegmentation(labels, result.objects, threshold, centres, &scene.objects);
   scene.ms = result.milliseconds;
   if (!png_dir.empty())
     cv::imwrite((fs::path(png_dir) / (scene.name + ".png")).string(), kp::tools::overlayAnyCloud(*cloud, result.objects));
@@ -232,7 +232,10 @@ std::string report(const fs::path& dir, double threshold, const std::vector<Scen
     {
       j.beginObject().key("id").value(m.id).key("best_iou").value(m.best_iou);
       if (m.centred)
-        j.key("centre_offset_m").beginArray().value(m.centre_offset.x()).value(m.centre_offset.y()).value(m.centre_offset.z()).endArray();
+      {
+        const Eigen::Vector3f& d = m.centre_offset;
+        j.key("centre_offset_m").beginArray().value(d.x()).value(d.y()).value(d.z()).endArray();
+      }
       j.endObject();
     }
     j.endArray().endObject();
