@@ -23,7 +23,7 @@ struct ObjectSegmentationParams
   double concavity_threshold = 0.004; ///< m (up to 1 m range, then growing with it), a point this far behind the chord lies on a concave edge
   double colour_edge = 0.0;           ///< rg chromaticity step that cuts at a slight crease (touching objects' seams); 0: off
   bool merge_parts = true;            ///< merge segments that are parts of one object
-  double top_step = 0.02;             ///< m, a segment whose tops stand side by side this far apart in height is split; 0: off
+  double top_step = 0.02;             ///< m, a segment holding tops this far apart in height, side by side or stacked, is split; 0: off
   double part_height_tolerance = 0.02;  ///< m, parts of one object reach the same height within this
   double part_max_seen_surface = 0.05;  ///< separated parts: fraction of the surface under their union that may be seen
   double part_rim_residual = 0.007;   ///< m, touching parts: RMS distance of their top edges from one circle ...
@@ -88,7 +88,10 @@ struct Object
 ///     top edges lie on one circle; pieces of half `min_points` count), and the
 ///     pieces of an object cut in two by an occluder (same height, the occluder
 ///     between them in the image, the surface between them unseen); see
-///     mergeParts in the source;
+///     mergeParts in the source. Then a segment holding the level tops of
+///     objects `top_step` apart in height, side by side or one on the other,
+///     is split, one object per top (not a container's floor: what rises
+///     above it surrounds it); see splitAtTopSteps;
 ///  6. segments of `min_points`..`max_points` points become objects. Boxes:
 ///     z along the surface normal, the top at the median height of the points
 ///     within 1.5 cm of the highest (the highest alone overshoots by the depth
