@@ -7,6 +7,7 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/bench_render
+  scripts/centre_error_by_visibility
   scripts/make_recognition_dataset
   scripts/make_segmentation_dataset
   scripts/record

@@ -34,6 +34,9 @@ struct SurfaceOfPixel
 int standsOn(const Eigen::Vector3f& p, const std::vector<Surface>& surfaces, const ObjectSegmentationParams& params);
 SurfaceOfPixel assignSurfaces(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const ObjectSegmentationParams& params);
+/// The surface most of `pixels` stand on (`stands_on` of each is a surface
+/// index, none -1), by index among `surface_count`.
+int mostStoodOn(const std::vector<int>& stands_on, const std::vector<int>& pixels, std::size_t surface_count);
 
 /// Step 2's result: which candidates (pixels standing on a surface) survive the
 /// outlier removal, and per candidate its range from the viewpoint and its

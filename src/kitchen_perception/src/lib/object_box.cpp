@@ -118,10 +118,7 @@ Object describeObject(int width, int height, const Cloud& cloud, const std::vect
 {
   const std::vector<int>& indices = segments.members[id];
   Object object;
-  std::vector<int> votes(surfaces.size(), 0);
-  for (int i : indices)
-    ++votes[stands_on[i]];
-  object.surface_index = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  object.surface_index = mostStoodOn(stands_on, indices, surfaces.size());
   object.centroid = centroidOf(cloud, indices);
   const Surface& surface = surfaces[object.surface_index];
   object.box = topTrimmedBox(cloud, indices, surface);

@@ -56,6 +56,14 @@ int standsOn(const Eigen::Vector3f& p, const std::vector<Surface>& surfaces, con
   return on;
 }
 
+int mostStoodOn(const std::vector<int>& stands_on, const std::vector<int>& pixels, std::size_t surface_count)
+{
+  std::vector<int> votes(surface_count, 0);
+  for (int i : pixels)
+    ++votes[stands_on[i]];
+  return static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+}
+
 SurfaceOfPixel assignSurfaces(const Cloud& cloud, const std::vector<Surface>& surfaces,
                               const ObjectSegmentationParams& params)
 {

@@ -148,10 +148,7 @@ Part describeRimPiece(int width, const Cloud& cloud, const std::vector<Surface>&
 {
   Part part;
   part.points = static_cast<int>(members.size());
-  std::vector<int> votes(surfaces.size(), 0);
-  for (int i : members)
-    ++votes[stands_on[i]];
-  part.surface = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  part.surface = mostStoodOn(stands_on, members, surfaces.size());
   const Surface& surface = surfaces[part.surface];
   std::vector<float> heights;
   std::vector<cv::Point2f> flat;

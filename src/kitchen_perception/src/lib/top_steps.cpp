@@ -85,13 +85,10 @@ struct SegmentGeometry
 SegmentGeometry describeSegment(const Cloud& cloud, const std::vector<Surface>& surfaces,
                                 const std::vector<int>& stands_on, const std::vector<int>& members)
 {
-  std::vector<int> votes(surfaces.size(), 0);
-  for (int i : members)
-    ++votes[stands_on[i]];
   SegmentGeometry geometry;
   geometry.cloud = &cloud;
   geometry.members = &members;
-  geometry.surface = &surfaces[std::max_element(votes.begin(), votes.end()) - votes.begin()];
+  geometry.surface = &surfaces[mostStoodOn(stands_on, members, surfaces.size())];
   geometry.in_plane = frameWithUp(geometry.surface->normal()).leftCols<2>().transpose();
   return geometry;
 }
